@@ -16,14 +16,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   planemesh::Domain domain;
   try {
     domain = planemesh::io::parse_domain_json(text, "fuzz.json");
-  } catch (const planemesh::Error&) {
+  } catch (const planemesh::Error& error) {
+    // kInternal is a failed invariant, a bug whatever the input: it escapes like a crash.
+    if (error.code() == planemesh::ErrorCode::kInternal) throw;
     // The expected answer to a malformed file.
     return 0;
   }
   std::string written;
   try {
     written = planemesh::io::format_domain_json(domain);
-  } catch (const planemesh::Error&) {
+  } catch (const planemesh::Error& error) {
+    if (error.code() == planemesh::ErrorCode::kInternal) throw;
     // Numbers that overflow to infinity are read (validate() reports them) but cannot be
     // written back; the round trip does not apply.
     (void)planemesh::validate(domain);

@@ -15,12 +15,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string_view text(reinterpret_cast<const char*>(data + 1), size - 1);
   try {
     (void)planemesh::io::parse_ele(text, "fuzz.ele", vertex_count, first_index);
-  } catch (const planemesh::Error&) {
+  } catch (const planemesh::Error& error) {
+    // kInternal is a failed invariant, a bug whatever the input: it escapes like a crash.
+    if (error.code() == planemesh::ErrorCode::kInternal) throw;
     // The expected answer to a malformed file.
   }
   try {
     (void)planemesh::io::parse_edge(text, "fuzz.edge", vertex_count, first_index);
-  } catch (const planemesh::Error&) {
+  } catch (const planemesh::Error& error) {
+    if (error.code() == planemesh::ErrorCode::kInternal) throw;
   }
   return 0;
 }

@@ -12,7 +12,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const planemesh::io::GeoDomain geo = planemesh::io::parse_geo(text, "fuzz.geo");
     (void)planemesh::validate(geo.domain);
-  } catch (const planemesh::Error&) {
+  } catch (const planemesh::Error& error) {
+    // kInternal is a failed invariant, a bug whatever the input: it escapes like a crash.
+    if (error.code() == planemesh::ErrorCode::kInternal) throw;
     // The expected answer to a malformed or unsupported script.
   }
   return 0;

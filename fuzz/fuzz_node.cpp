@@ -48,12 +48,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   try {
     check_round_trip(planemesh::io::parse_node(text, "fuzz.node"));
-  } catch (const planemesh::Error&) {
+  } catch (const planemesh::Error& error) {
+    // kInternal is a failed invariant, a bug whatever the input: it escapes like a crash.
+    if (error.code() == planemesh::ErrorCode::kInternal) throw;
     // The expected answer to a malformed file.
   }
   try {
     check_round_trip(planemesh::io::parse_point_list(text, "fuzz.txt"));
-  } catch (const planemesh::Error&) {
+  } catch (const planemesh::Error& error) {
+    if (error.code() == planemesh::ErrorCode::kInternal) throw;
   }
   return 0;
 }

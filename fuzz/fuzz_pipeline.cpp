@@ -330,7 +330,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const planemesh::MeshOptions options = decode_options(in, domain);
   try {
     check_mesh(domain, planemesh::generate(domain, options));
-  } catch (const planemesh::Error&) {
+  } catch (const planemesh::Error& error) {
+    // kInternal is a failed invariant, a bug whatever the input: it escapes like a crash.
+    if (error.code() == planemesh::ErrorCode::kInternal) throw;
     // Refusing a domain or reaching the node limit is an answer, not a bug.
   }
   return 0;

@@ -24,7 +24,9 @@ void parse_and_map(std::string_view text, const planemesh::io::NodeFile* nodes) 
     const planemesh::io::PolyFile poly = planemesh::io::parse_poly(text, "fuzz.poly", nodes);
     const planemesh::io::PolyDomain mapped = planemesh::io::domain_from_poly(poly);
     (void)planemesh::validate(mapped.domain);
-  } catch (const planemesh::Error&) {
+  } catch (const planemesh::Error& error) {
+    // kInternal is a failed invariant, a bug whatever the input: it escapes like a crash.
+    if (error.code() == planemesh::ErrorCode::kInternal) throw;
     // The expected answer to a malformed file.
   }
 }
