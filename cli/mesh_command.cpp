@@ -32,7 +32,27 @@ const char* const kMeshHelp =
     "                               curve; default: no bound\n"
     "  --recovery NAME              boundary recovery: split (insert nodes) or swap (edge\n"
     "                               flips); default split\n"
-    "  --refine NAME                none: stop after the constrained triangulation; default none\n"
+    "  --refine NAME                guaranteed: Delaunay refinement with an angle bound;\n"
+    "                               criterion: the paper's loop (--criterion, --threshold);\n"
+    "                               none: stop after the constrained triangulation;\n"
+    "                               default guaranteed\n"
+    "  --min-angle DEG              smallest angle of the guaranteed mode, 0-40; default 30\n"
+    "  --max-area A                 largest triangle area (with the per-region bounds of the\n"
+    "                               domain); default: none\n"
+    "  --no-size-field              guaranteed mode: do not bound areas by the boundary edge\n"
+    "                               lengths (only angles and --max-area refine)\n"
+    "  --no-boundary-steiner        never split boundary segments (Triangle's -Y)\n"
+    "  --criterion NAME             weighted, alpha, radius-ratio, inradius-semiperimeter,\n"
+    "                               incircle-area, semiperimeter-product, inradius-longest-edge\n"
+    "                               or size; implies --refine criterion\n"
+    "  --threshold Q                refine while a triangle's quality is below Q; default 2 for\n"
+    "                               weighted, 1 for size, 0.8 for the shape criteria\n"
+    "  --placement NAME             midpoint, centroid, circumcentre or offcentre; default\n"
+    "                               offcentre (guaranteed), circumcentre (criterion)\n"
+    "  --centroid-factor F          weight factor alpha_w of new nodes (paper formula 5); 1\n"
+    "  --no-min-area                criterion mode: also split triangles smaller than the\n"
+    "                               smallest boundary equilateral triangle\n"
+    "  --max-inner-nodes N          stop refining after N new nodes; default 20000000\n"
     "  --algorithm NAME             bowyer-watson or flip; default bowyer-watson\n"
     "  --order NAME                 brio, hilbert or random; default brio\n"
     "  --seed N                     seed of the random and brio orders; default 1\n"
@@ -73,7 +93,7 @@ DomainInput read_domain(const std::string& name) {
   return input;
 }
 
-double parse_positive(std::string_view option, const std::string& value) {
+double parse_number(std::string_view option, const std::string& value) {
   std::size_t used = 0;
   double number = 0;
   try {
@@ -81,11 +101,29 @@ double parse_positive(std::string_view option, const std::string& value) {
   } catch (const std::exception&) {
     used = 0;
   }
-  if (used != value.size() || !(number > 0) || !std::isfinite(number)) {
+  if (used != value.size() || !std::isfinite(number)) {
+    throw UsageError("option " + std::string(option) + " needs a number, not '" + value + "'");
+  }
+  return number;
+}
+
+double parse_positive(std::string_view option, const std::string& value) {
+  const double number = parse_number(option, value);
+  if (!(number > 0)) {
     throw UsageError("option " + std::string(option) + " needs a positive number, not '" + value +
                      "'");
   }
   return number;
+}
+
+// The library's name parsers report unknown names as input errors; here they are usage errors.
+template <typename Parse>
+auto parse_name(const std::string& value, Parse parse) {
+  try {
+    return parse(value);
+  } catch (const Error& e) {
+    throw UsageError(e.what());
+  }
 }
 
 MeshOptions mesh_options(Arguments& args) {
@@ -103,7 +141,32 @@ MeshOptions mesh_options(Arguments& args) {
                                            ? RecoveryMethod::kSwap
                                            : RecoveryMethod::kSplit;
   }
-  if (auto v = args.value({"--refine"})) (void)choice("--refine", *v, {"none"});
+  RefineOptions& refine = options.refine;
+  if (auto v = args.value({"--criterion"})) {
+    refine.mode = RefineMode::kCriterion;
+    refine.criterion = parse_name(*v, parse_criterion);
+  }
+  if (auto v = args.value({"--refine"})) {
+    const auto name = choice("--refine", *v, {"guaranteed", "criterion", "none"});
+    refine.mode = name == "none"        ? RefineMode::kNone
+                  : name == "criterion" ? RefineMode::kCriterion
+                                        : RefineMode::kGuaranteed;
+  }
+  if (auto v = args.value({"--min-angle"})) {
+    refine.min_angle_degrees = parse_number("--min-angle", *v);
+    if (!(refine.min_angle_degrees >= 0 && refine.min_angle_degrees <= 40))
+      throw UsageError("option --min-angle needs a number of degrees in [0, 40], not '" + *v + "'");
+  }
+  if (auto v = args.value({"--max-area"})) refine.max_area = parse_positive("--max-area", *v);
+  if (args.flag("--no-size-field")) refine.size_from_boundary = false;
+  if (args.flag("--no-boundary-steiner")) refine.boundary_steiner = false;
+  if (auto v = args.value({"--threshold"})) refine.threshold = parse_positive("--threshold", *v);
+  if (auto v = args.value({"--placement"})) refine.placement = parse_name(*v, parse_placement);
+  if (auto v = args.value({"--centroid-factor"}))
+    refine.centroid_factor = parse_positive("--centroid-factor", *v);
+  if (args.flag("--no-min-area")) refine.minimum_area_rule = false;
+  if (auto v = args.value({"--max-inner-nodes"}))
+    refine.max_inner_nodes = parse_unsigned("--max-inner-nodes", *v);
   if (auto v = args.value({"--algorithm"})) {
     options.boundary.delaunay.retriangulation =
         choice("--algorithm", *v, {"bowyer-watson", "flip"}) == "flip"

@@ -1,6 +1,7 @@
 # One library for every stage. Each stage folder's sources are collected by folder, so a stage
 # is added by creating its folder and listing it here.
-set(planemesh_stage_dirs core predicates delaunay io domain discretize recover regions repair pipeline)
+set(planemesh_stage_dirs core predicates delaunay io domain discretize recover regions repair
+    quality refine improve renumber pipeline)
 set(planemesh_sources "")
 foreach(dir IN LISTS planemesh_stage_dirs)
   file(GLOB stage_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp")

@@ -5,6 +5,7 @@
 //   validate                 the rules of a planar domain, all violations      (domain.hpp)
 //   discretize               boundary nodes, weighted and graded (§3)           (discretize.hpp)
 //   triangulate_boundary     Delaunay triangulation + boundary recovery (§4)    (recover.hpp)
+//   refine                   inner nodes by a criterion, or guaranteed angles (§5) (refine.hpp)
 //   remove_obsolete_triangles  holes and outside removed, sub-domain labels (§4.4) (regions.hpp)
 #pragma once
 
@@ -16,12 +17,14 @@
 #include "planemesh/error.hpp"
 #include "planemesh/mesh.hpp"
 #include "planemesh/recover.hpp"
+#include "planemesh/refine.hpp"
 
 namespace planemesh {
 
 struct MeshOptions {
   DiscretizeOptions discretize{};
   BoundaryOptions boundary{};
+  RefineOptions refine{};  // its retriangulation follows boundary.delaunay's
 };
 
 struct StageReport {
@@ -35,6 +38,7 @@ struct MeshResult {
   Mesh mesh;
   Subdivision faces;  // of the repaired domain; mesh.triangle_regions are face ids
   std::vector<StageReport> stages;
+  RefineStats refinement;
   Diagnostics diagnostics;
 };
 

@@ -43,11 +43,43 @@ InsertOutcome PointInserter::insert(VertexId v, const Location& where) {
   return outcome;
 }
 
+std::span<const PointInserter::CavityEdge> PointInserter::preview(const Location& where,
+                                                                  const Point& p) {
+  InsertOutcome ignored;
+  seed_cavity(where, ignored);
+  grow_cavity(p);
+  previewed_ = where;
+  return boundary_;
+}
+
+void PointInserter::cancel_preview() {
+  for (const TriangleId t : cavity_) mesh_.set_mark(t, false);
+}
+
+InsertOutcome PointInserter::commit_preview(VertexId v) {
+  if (method_ == Retriangulation::kInnerAngles) {
+    cancel_preview();
+    return insert(v, previewed_);
+  }
+  InsertOutcome outcome;
+  if (previewed_.kind == LocationKind::kOnEdge) {
+    const HalfEdge h = half_edge(previewed_.triangle, previewed_.local);
+    if (mesh_.is_constrained(h)) {
+      outcome.split_a = mesh_.origin(h);
+      outcome.split_b = mesh_.destination(h);
+    }
+  }
+  fill_cavity_with_fan(v, outcome);
+  outcome.inserted = true;
+  return outcome;
+}
+
 void PointInserter::seed_cavity(const Location& where, InsertOutcome& outcome) {
   cavity_.clear();
   skipped_.clear();
   boundary_.clear();
   changed_.clear();
+  removed_.clear();
   const TriangleId t0 = where.triangle;
   cavity_.push_back(t0);
   mesh_.set_mark(t0, true);
@@ -85,7 +117,8 @@ void PointInserter::grow_cavity(const Point& p) {
           continue;
         }
       }
-      boundary_.push_back({mesh_.origin(h), mesh_.destination(h), g, mesh_.is_constrained(h)});
+      boundary_.push_back(
+          {mesh_.origin(h), mesh_.destination(h), g, mesh_.is_constrained(h), mesh_.region(t)});
     }
   }
 }
@@ -97,14 +130,13 @@ void PointInserter::collect_boundary_of_seed() {
       if (!skipped_.empty() && (h == skipped_[0] || (skipped_.size() > 1 && h == skipped_[1]))) {
         continue;
       }
-      boundary_.push_back(
-          {mesh_.origin(h), mesh_.destination(h), mesh_.twin(h), mesh_.is_constrained(h)});
+      boundary_.push_back({mesh_.origin(h), mesh_.destination(h), mesh_.twin(h),
+                           mesh_.is_constrained(h), mesh_.region(t)});
     }
   }
 }
 
 void PointInserter::fill_cavity_with_fan(VertexId p, const InsertOutcome& outcome) {
-  const int region = mesh_.region(cavity_[0]);
   for (const TriangleId t : cavity_) {
     mesh_.set_mark(t, false);
     if (tree_) tree_->remove(mesh_, t);
@@ -113,18 +145,23 @@ void PointInserter::fill_cavity_with_fan(VertexId p, const InsertOutcome& outcom
   for (std::size_t i = 0; i < boundary_.size(); ++i) {
     const CavityEdge& e = boundary_[i];
     TriangleId t;
+    // Each fan triangle lies where the cavity triangle inside its edge was: a vertex on a
+    // constrained edge between two regions gets a fan in each.
     if (i < cavity_.size()) {
       t = cavity_[i];
       mesh_.reset_triangle(t, p, e.a, e.b);
-      mesh_.set_region(t, region);
+      mesh_.set_region(t, e.region);
     } else {
-      t = mesh_.add_triangle(p, e.a, e.b, region);
+      t = mesh_.add_triangle(p, e.a, e.b, e.region);
     }
     mesh_.link(half_edge(t, 0), e.outer);
     if (e.constrained) mesh_.set_constrained(half_edge(t, 0), true);
     changed_.push_back(t);
   }
-  for (std::size_t i = boundary_.size(); i < cavity_.size(); ++i) mesh_.remove_triangle(cavity_[i]);
+  for (std::size_t i = boundary_.size(); i < cavity_.size(); ++i) {
+    mesh_.remove_triangle(cavity_[i]);
+    removed_.push_back(cavity_[i]);
+  }
 
   // Neighbouring fan triangles share the edge p-b: edge 1 (b -> p) of (p, a, b) and edge 2
   // (p -> b) of (p, b, c). Where p lies on the boundary of the mesh the fan is open at its ends.

@@ -79,6 +79,28 @@ std::vector<double> region_attributes(const Domain& domain, const Subdivision& f
   return values;
 }
 
+// What the user must know about triangles the refinement could not mend.
+void report_refinement(const RefineStats& stats, const RefineOptions& options,
+                       Diagnostics& diagnostics) {
+  auto warn = [&](const std::string& text) {
+    diagnostics.push_back({Diagnostic::Level::kWarning, text});
+  };
+  if (stats.node_limit_reached) {
+    warn("refinement stopped at the limit of " + std::to_string(options.max_inner_nodes) +
+         " inner nodes; " + std::to_string(stats.left_by_limit) +
+         " triangles still fail the quality bound");
+  }
+  if (stats.left_small_angle > 0) {
+    warn(std::to_string(stats.left_small_angle) +
+         " triangles keep an angle below the bound because a smaller input angle forces it");
+  }
+  if (stats.left_cancelled > 0) {
+    warn(std::to_string(stats.left_cancelled) +
+         " triangles fail the quality bound: their new node would lie outside the domain or "
+         "behind a boundary edge");
+  }
+}
+
 }  // namespace
 
 MeshResult generate(const Domain& input, const MeshOptions& options) {
@@ -115,6 +137,16 @@ MeshResult generate(const Domain& input, const MeshOptions& options) {
   append(result.diagnostics, boundary.diagnostics);
   result.stages.push_back({"triangulation and recovery", seconds_since(start),
                            boundary.mesh.vertex_count(), boundary.mesh.live_triangle_count()});
+
+  if (options.refine.mode != RefineMode::kNone) {
+    start = Clock::now();
+    RefineOptions refine_options = options.refine;
+    refine_options.retriangulation = options.boundary.delaunay.retriangulation;
+    result.refinement = refine(boundary, domain, result.faces, refine_options);
+    report_refinement(result.refinement, refine_options, result.diagnostics);
+    result.stages.push_back({"refinement", seconds_since(start), boundary.mesh.vertex_count(),
+                             boundary.mesh.live_triangle_count()});
+  }
 
   start = Clock::now();
   (void)remove_obsolete_triangles(boundary, result.faces);

@@ -3,17 +3,10 @@
 
 #include "delaunay/locate.hpp"
 #include "planemesh/regions.hpp"
+#include "regions/face_labels.hpp"
 
 namespace planemesh {
 
-namespace {
-
-constexpr int kUnlabelled = -1;
-// Every empty face floods as one label: edges between two empty faces need not be constrained
-// (the discretisation leaves them out), and what lies in any of them is deleted alike.
-constexpr int kEmpty = -2;
-
-// Floods face labels from the sides of every segment across unconstrained edges.
 std::vector<int> flood_face_labels(const Triangulation& mesh,
                                    const std::vector<ConstraintSegment>& segments,
                                    const Subdivision& faces) {
@@ -22,7 +15,7 @@ std::vector<int> flood_face_labels(const Triangulation& mesh,
   auto seed = [&](HalfEdge h, FaceId face) {
     if (h == kInvalid) return;
     const TriangleId t = triangle_of(h);
-    const int wanted = faces.faces[face].filled ? static_cast<int>(face) : kEmpty;
+    const int wanted = faces.faces[face].filled ? static_cast<int>(face) : kEmptyFace;
     if (label[t] == kUnlabelled) {
       label[t] = wanted;
       stack.push_back(t);
@@ -62,6 +55,8 @@ std::vector<int> flood_face_labels(const Triangulation& mesh,
   }
   return label;
 }
+
+namespace {
 
 // Drops the four corners: ids below them stay, ids above move down by four.
 void drop_corners(BoundaryTriangulation& boundary) {

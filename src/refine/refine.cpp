@@ -1,0 +1,696 @@
+// The refinement loop of Fig. 19 and its guaranteed-quality variant (see refine.hpp).
+//
+// Segment splits (both modes) do not insert the node into the constrained edge: the edge is
+// released, the node (on the curve, or at the chord's midpoint rounded to doubles) is inserted as
+// a free node, and the two halves become constrained edges again, each split further on its curve
+// should it be missing. The triangulation stays exactly valid whatever the node's rounding or
+// bulge; the triangles the split changed are then relabelled from the sides of the new halves.
+#include "planemesh/refine.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <sstream>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "delaunay/locate.hpp"
+#include "delaunay/point_inserter.hpp"
+#include "planemesh/error.hpp"
+#include "refine/placement.hpp"
+#include "refine/triangle_heap.hpp"
+#include "refine/walk.hpp"
+#include "regions/face_labels.hpp"
+
+namespace planemesh {
+
+std::string_view placement_name(Placement placement) {
+  switch (placement) {
+    case Placement::kMidpoint:
+      return "midpoint";
+    case Placement::kCentroid:
+      return "centroid";
+    case Placement::kCircumcentre:
+      return "circumcentre";
+    case Placement::kOffcentre:
+      return "offcentre";
+  }
+  return "?";
+}
+
+Placement parse_placement(std::string_view name) {
+  for (const Placement p : {Placement::kMidpoint, Placement::kCentroid, Placement::kCircumcentre,
+                            Placement::kOffcentre}) {
+    if (name == placement_name(p)) return p;
+  }
+  throw Error(ErrorCode::kInvalidInput,
+              "unknown placement '" + std::string(name) +
+                  "' (accepted: midpoint, centroid, circumcentre, offcentre)");
+}
+
+double default_threshold(QualityCriterion criterion) {
+  switch (criterion) {
+    case QualityCriterion::kWeighted:
+      return 2.0;  // §5.2.1: the optimum is about 2
+    case QualityCriterion::kSize:
+      return 1.0;  // the requested area itself
+    default:
+      return 0.8;  // §5.2.4: below 1 for the shape criteria
+  }
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+std::uint64_t edge_key(VertexId a, VertexId b) {
+  if (a > b) std::swap(a, b);
+  return (static_cast<std::uint64_t>(a) << 32) | b;
+}
+
+double squared_length(const Point& a, const Point& b) {
+  const double dx = b.x - a.x;
+  const double dy = b.y - a.y;
+  return dx * dx + dy * dy;
+}
+
+double equilateral_area(double squared_edge) {
+  return std::sqrt(3.0) / 4.0 * squared_edge;
+}
+
+void check_options(const RefineOptions& o) {
+  auto fail = [](const std::string& text) { throw Error(ErrorCode::kInvalidInput, text); };
+  if (!(o.min_angle_degrees >= 0.0 && o.min_angle_degrees <= 40.0))
+    fail("the minimum angle must lie in [0, 40] degrees");
+  if (o.max_area && !(*o.max_area > 0.0 && std::isfinite(*o.max_area)))
+    fail("the maximum area must be positive and finite");
+  if (o.threshold && !(*o.threshold > 0.0 && std::isfinite(*o.threshold)))
+    fail("the quality threshold must be positive and finite");
+  if (!(o.centroid_factor > 0.0 && std::isfinite(o.centroid_factor)))
+    fail("the centroid factor must be positive and finite");
+  if (o.mode == RefineMode::kGuaranteed && o.placement &&
+      (*o.placement == Placement::kMidpoint || *o.placement == Placement::kCentroid))
+    fail("the guaranteed mode places nodes at circumcentres or off-centres only");
+}
+
+// Why a triangle that fails the criterion is not refined.
+enum class Exemption : std::uint8_t { kNone, kSmallAngle, kMinArea };
+
+struct Assessment {
+  double key;  // below the threshold: refine
+  Exemption exemption;
+};
+
+// Concentric shells: a node that split a segment next to a domain vertex at a power-of-two
+// distance from it remembers the vertex and the exponent.
+struct ShellTag {
+  VertexId apex = kInvalid;
+  int exponent = 0;
+};
+
+class Refiner {
+ public:
+  Refiner(BoundaryTriangulation& boundary, const Domain& domain, const Subdivision& faces,
+          const RefineOptions& options)
+      : boundary_(boundary),
+        mesh_(boundary.mesh),
+        domain_(domain),
+        faces_(faces),
+        options_(options),
+        guaranteed_(options.mode == RefineMode::kGuaranteed),
+        placement_(options.placement.value_or(guaranteed_ ? Placement::kOffcentre
+                                                          : Placement::kCircumcentre)),
+        threshold_(guaranteed_ ? 1.0
+                               : options.threshold.value_or(default_threshold(options.criterion))),
+        length_weights_(guaranteed_ ? options.size_from_boundary
+                                    : options.criterion == QualityCriterion::kWeighted),
+        inserter_(mesh_, options.retriangulation) {
+    if (guaranteed_ && options.min_angle_degrees == 0.0 && placement_ == Placement::kOffcentre)
+      placement_ = Placement::kCircumcentre;
+    const double angle = options.min_angle_degrees * std::numbers::pi / 180.0;
+    // The smallest angle of a triangle is asin(shortest edge / (2 R)).
+    min_ratio_ = 2.0 * std::sin(angle);
+    offcentre_angle_ = options.min_angle_degrees > 0.0 ? options.min_angle_degrees : 30.0;
+    curves_.reserve(domain.edges.size());
+    for (EdgeId e = 0; e < domain.edges.size(); ++e) curves_.push_back(domain.curve(e));
+  }
+
+  RefineStats run() {
+    const auto start = Clock::now();
+    label_triangles();
+    index_segments();
+    set_weights();
+    build_area_bounds();
+    for (TriangleId t = 0; t < mesh_.triangle_capacity(); ++t) {
+      if (mesh_.is_live(t)) update(t);
+    }
+    if (ruppert()) {
+      for (std::size_t i = 0; i < boundary_.segments.size(); ++i) {
+        const ConstraintSegment& s = boundary_.segments[i];
+        if (is_encroached(s.a, s.b)) queue_.emplace_back(s.a, s.b);
+      }
+    }
+    loop();
+    count_leftovers();
+    stats_.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    return stats_;
+  }
+
+ private:
+  [[nodiscard]] bool splitting_allowed() const { return options_.boundary_steiner; }
+  // Segments are split when encroached (Ruppert) only in the guaranteed mode.
+  [[nodiscard]] bool ruppert() const { return guaranteed_ && options_.boundary_steiner; }
+  [[nodiscard]] bool filled(TriangleId t) const { return mesh_.region(t) >= 0; }
+  [[nodiscard]] std::size_t added() const { return stats_.inserted_nodes + stats_.segment_splits; }
+
+  // --- set-up -----------------------------------------------------------------------------
+  void label_triangles() {
+    const std::vector<int> label = flood_face_labels(mesh_, boundary_.segments, faces_);
+    for (TriangleId t = 0; t < mesh_.triangle_capacity(); ++t) {
+      if (mesh_.is_live(t)) mesh_.set_region(t, label[t] == kUnlabelled ? kEmptyFace : label[t]);
+    }
+  }
+
+  void index_segments() {
+    segment_of_.reserve(2 * boundary_.segments.size());
+    for (std::size_t i = 0; i < boundary_.segments.size(); ++i) {
+      const ConstraintSegment& s = boundary_.segments[i];
+      segment_of_[edge_key(s.a, s.b)] = static_cast<std::uint32_t>(i);
+    }
+  }
+
+  // §5.2.1: with length weights a boundary node weighs the mean length of its boundary edges;
+  // otherwise every weight is 1.
+  void set_weights() {
+    const std::size_t n = mesh_.vertex_count();
+    if (!length_weights_) {
+      for (VertexId v = 0; v < n; ++v) mesh_.set_weight(v, 1.0);
+      return;
+    }
+    std::vector<double> sum(n, 0.0);
+    std::vector<std::uint32_t> count(n, 0);
+    double total = 0.0;
+    for (const ConstraintSegment& s : boundary_.segments) {
+      const double length = std::sqrt(squared_length(mesh_.point(s.a), mesh_.point(s.b)));
+      total += length;
+      for (const VertexId v : {s.a, s.b}) {
+        sum[v] += length;
+        ++count[v];
+      }
+    }
+    const double mean =
+        boundary_.segments.empty() ? 1.0 : total / static_cast<double>(boundary_.segments.size());
+    for (VertexId v = 0; v < n; ++v) mesh_.set_weight(v, count[v] > 0 ? sum[v] / count[v] : mean);
+  }
+
+  void build_area_bounds() {
+    double smallest = kInfinity;
+    std::vector<std::array<std::uint32_t, 2>> edges;
+    edges.reserve(boundary_.segments.size());
+    for (const ConstraintSegment& s : boundary_.segments) {
+      smallest = std::min(smallest, squared_length(mesh_.point(s.a), mesh_.point(s.b)));
+      edges.push_back({s.a, s.b});
+    }
+    if (!guaranteed_ && options_.minimum_area_rule && std::isfinite(smallest))
+      min_area_ = equilateral_area(smallest);
+    if (!guaranteed_ && options_.criterion == QualityCriterion::kSize && !edges.empty())
+      grid_ = SpacingGrid(mesh_.points(), edges);
+    region_bound_.assign(faces_.faces.size(), kInfinity);
+    if (guaranteed_ && options_.region_max_area) {
+      for (const Face& f : faces_.faces) {
+        if (f.region && domain_.regions[*f.region].max_area)
+          region_bound_[f.id] = *domain_.regions[*f.region].max_area;
+      }
+    }
+  }
+
+  // --- assessment -------------------------------------------------------------------------
+  [[nodiscard]] std::array<Point, 3> corners(TriangleId t) const {
+    const auto v = mesh_.vertices(t);
+    return {mesh_.point(v[0]), mesh_.point(v[1]), mesh_.point(v[2])};
+  }
+
+  [[nodiscard]] Assessment assess(TriangleId t) const {
+    const auto p = corners(t);
+    const double area =
+        0.5 * ((p[1].x - p[0].x) * (p[2].y - p[0].y) - (p[1].y - p[0].y) * (p[2].x - p[0].x));
+    if (guaranteed_) return assess_guaranteed(t, p, area);
+    if (area < min_area_) return {kInfinity, Exemption::kMinArea};
+    switch (options_.criterion) {
+      case QualityCriterion::kWeighted: {
+        const auto v = mesh_.vertices(t);
+        return {weighted_quality(p[0], p[1], p[2], mesh_.weight(v[0]), mesh_.weight(v[1]),
+                                 mesh_.weight(v[2])),
+                Exemption::kNone};
+      }
+      case QualityCriterion::kSize:
+        return {area > 0.0 ? grid_.requested_area(p[0], p[1], p[2]) / area : kInfinity,
+                Exemption::kNone};
+      default:
+        return {shape_quality(options_.criterion, p[0], p[1], p[2]), Exemption::kNone};
+    }
+  }
+
+  [[nodiscard]] Assessment assess_guaranteed(TriangleId t, const std::array<Point, 3>& p,
+                                             double area) const {
+    double key = kInfinity;
+    double bound = std::min(options_.max_area.value_or(kInfinity),
+                            region_bound_[static_cast<std::size_t>(mesh_.region(t))]);
+    if (length_weights_) {
+      // The weighted criterion's threshold 2 (§5.2.1) as an area bound: S <= G^2 / 2.
+      const auto v = mesh_.vertices(t);
+      const double g2 =
+          std::pow(mesh_.weight(v[0]) * mesh_.weight(v[1]) * mesh_.weight(v[2]), 2.0 / 3.0);
+      bound = std::min(bound, 0.5 * g2);
+    }
+    if (std::isfinite(bound) && area > 0.0) key = bound / area;
+    if (min_ratio_ > 0.0 && area > 0.0) {
+      const double l0 = squared_length(p[1], p[2]);
+      const double l1 = squared_length(p[2], p[0]);
+      const double l2 = squared_length(p[0], p[1]);
+      const double shortest = std::min({l0, l1, l2});
+      // (shortest / R)^2 with R = l0 l1 l2 / (4 area), over the bound's square.
+      const double ratio2 = shortest * 16.0 * area * area / (l0 * l1 * l2);
+      const double angle_key = std::sqrt(ratio2) / min_ratio_;
+      if (angle_key < 1.0) {
+        const int k = shortest == l0 ? 0 : shortest == l1 ? 1 : 2;
+        if (forced_by_input_angle(t, k))
+          return {key, key < 1.0 ? Exemption::kNone : Exemption::kSmallAngle};
+        key = std::min(key, angle_key);
+      }
+    }
+    return {key, Exemption::kNone};
+  }
+
+  // The smallest angle of t is at vertex k (opposite the shortest edge). It cannot be mended
+  // when it is an input angle (both edges at the vertex are constrained) or when the shortest
+  // edge joins two nodes of the same concentric shell around a domain vertex.
+  [[nodiscard]] bool forced_by_input_angle(TriangleId t, int k) const {
+    if (mesh_.is_constrained(t, next_index(k)) && mesh_.is_constrained(t, prev_index(k)))
+      return true;
+    const VertexId u = mesh_.vertex(t, next_index(k));
+    const VertexId w = mesh_.vertex(t, prev_index(k));
+    if (u >= shells_.size() || w >= shells_.size()) return false;
+    if (shells_[u].apex == kInvalid || shells_[u].apex != shells_[w].apex ||
+        shells_[u].exponent != shells_[w].exponent)
+      return false;
+    // u, w and their apex form an isosceles triangle: its apex angle is below 60 degrees
+    // exactly when its base u-w is shorter than its legs. Wider input angles can be mended.
+    const Point& apex = mesh_.point(shells_[u].apex);
+    return squared_length(mesh_.point(u), mesh_.point(w)) < squared_length(apex, mesh_.point(u));
+  }
+
+  void update(TriangleId t) {
+    if (t < cancelled_.size()) cancelled_[t] = 0;
+    if (!mesh_.is_live(t) || !filled(t)) {
+      heap_.remove(t);
+      return;
+    }
+    const Assessment a = assess(t);
+    if (a.key < threshold_ && a.exemption == Exemption::kNone) {
+      heap_.set(t, a.key);
+    } else {
+      heap_.remove(t);
+    }
+  }
+
+  void cancel(TriangleId t) {
+    ++stats_.cancelled;
+    heap_.remove(t);
+    if (t >= cancelled_.size()) cancelled_.resize(t + t / 2 + 64, 0);
+    cancelled_[t] = 1;
+  }
+
+  // --- the loop ---------------------------------------------------------------------------
+  void loop() {
+    for (;;) {
+      split_queued_segments();
+      if (stats_.node_limit_reached || heap_.empty() || !(heap_.top_key() < threshold_)) return;
+      if (added() >= options_.max_inner_nodes) {
+        stats_.node_limit_reached = true;
+        return;
+      }
+      refine_triangle(heap_.top());
+    }
+  }
+
+  void refine_triangle(TriangleId t) {
+    const auto v = mesh_.vertices(t);
+    const PlacedNode node = place_node(placement_, corners(t),
+                                       {mesh_.weight(v[0]), mesh_.weight(v[1]), mesh_.weight(v[2])},
+                                       offcentre_angle_, options_.centroid_factor);
+    if (!std::isfinite(node.position.x) || !std::isfinite(node.position.y)) {
+      cancel(t);
+      return;
+    }
+    const WalkOutcome walk = walk_within_face(mesh_, t, node.position, steps_);
+    if (walk.location.kind == LocationKind::kOutside) {
+      // Behind a constraint (or exactly on one). Ruppert: such a segment is encroached, split
+      // it; the paper's circumcentre rule cancels instead.
+      const bool split = walk.blocking != kInvalid && splitting_allowed() &&
+                         (guaranteed_ || placement_ == Placement::kMidpoint);
+      if (split && queue_segment(walk.blocking)) return;
+      cancel(t);
+      return;
+    }
+    if (walk.location.kind == LocationKind::kOnVertex) {
+      cancel(t);
+      return;
+    }
+    if (ruppert()) {
+      const auto cavity = inserter_.preview(walk.location, node.position);
+      bool encroaches = false;
+      for (const auto& e : cavity) {
+        if (e.constrained &&
+            dot_sign(mesh_.point(e.a), node.position, mesh_.point(e.b)) == Sign::kNegative) {
+          encroaches = true;
+          pending_.emplace_back(e.a, e.b);
+        }
+      }
+      if (encroaches) {
+        inserter_.cancel_preview();
+        ++stats_.rejected_encroaching;
+        bool queued = false;
+        for (const auto& [a, b] : pending_) queued |= queue_pair(a, b);
+        pending_.clear();
+        if (!queued) cancel(t);
+        return;
+      }
+      const VertexId added_vertex = mesh_.add_vertex(node.position, node.weight, 0);
+      (void)inserter_.commit_preview(added_vertex);
+    } else {
+      const VertexId added_vertex = mesh_.add_vertex(node.position, node.weight, 0);
+      (void)inserter_.insert(added_vertex, walk.location);
+    }
+    ++stats_.inserted_nodes;
+    after_insertion(inserter_.changed_triangles(), inserter_.removed_triangles());
+  }
+
+  // Heap and encroachment bookkeeping for triangles an insertion created, changed or deleted.
+  void after_insertion(std::span<const TriangleId> changed, std::span<const TriangleId> removed) {
+    for (const TriangleId t : removed) heap_.remove(t);
+    for (const TriangleId t : changed) update(t);
+    for (const TriangleId t : changed) {
+      if (!mesh_.is_live(t)) continue;
+      for (int k = 0; k < 3; ++k) {
+        const HalfEdge h = half_edge(t, k);
+        const TriangleId u = mesh_.neighbor(t, k);
+        // §5.3.3: a cancelled triangle is tried again once a neighbour changes.
+        if (u != kInvalid && u < cancelled_.size() && cancelled_[u]) update(u);
+        if (ruppert() && mesh_.is_constrained(h) && filled(t) &&
+            dot_sign(mesh_.point(mesh_.origin(h)), mesh_.point(mesh_.vertex(t, k)),
+                     mesh_.point(mesh_.destination(h))) == Sign::kNegative) {
+          queue_.emplace_back(mesh_.origin(h), mesh_.destination(h));
+        }
+      }
+    }
+  }
+
+  // --- segments ---------------------------------------------------------------------------
+  [[nodiscard]] bool is_encroached(VertexId a, VertexId b) const {
+    const HalfEdge h = find_half_edge(mesh_, a, b);
+    if (h == kInvalid) return false;
+    for (const HalfEdge side : {h, mesh_.twin(h)}) {
+      if (side == kInvalid || !filled(triangle_of(side))) continue;
+      if (dot_sign(mesh_.point(a), mesh_.point(mesh_.apex(side)), mesh_.point(b)) ==
+          Sign::kNegative)
+        return true;
+    }
+    return false;
+  }
+
+  bool queue_segment(HalfEdge h) { return queue_pair(mesh_.origin(h), mesh_.destination(h)); }
+
+  // Queues the segment a-b unless it cannot be split; says whether it was queued.
+  bool queue_pair(VertexId a, VertexId b) {
+    const auto it = segment_of_.find(edge_key(a, b));
+    if (it == segment_of_.end() || unsplittable_.contains(it->first)) return false;
+    queue_.emplace_back(a, b);
+    return true;
+  }
+
+  void split_queued_segments() {
+    while (!queue_.empty()) {
+      const auto [a, b] = queue_.back();
+      queue_.pop_back();
+      const auto it = segment_of_.find(edge_key(a, b));
+      if (it == segment_of_.end() || unsplittable_.contains(it->first)) continue;
+      if (added() >= options_.max_inner_nodes) {
+        stats_.node_limit_reached = true;
+        queue_.clear();
+        return;
+      }
+      split_segment(it->second);
+    }
+  }
+
+  [[nodiscard]] ShellTag shell_of(VertexId v) const {
+    return v < shells_.size() ? shells_[v] : ShellTag{};
+  }
+
+  // Where segment s is split: its curve midpoint, or on a straight edge with exactly one domain
+  // vertex end, the power of two nearest a third of its length from that vertex (so splits
+  // around a small input angle fall on shared concentric circles).
+  struct SplitPoint {
+    Point position;
+    double parameter;
+    ShellTag shell;
+  };
+
+  [[nodiscard]] SplitPoint split_point(const ConstraintSegment& s) const {
+    const Curve& curve = curves_[s.edge];
+    const bool fixed_a = (mesh_.vertex_flags(s.a) & kVertexFixed) != 0;
+    const bool fixed_b = (mesh_.vertex_flags(s.b) & kVertexFixed) != 0;
+    if (curve.is_straight() && fixed_a != fixed_b) {
+      const VertexId apex = fixed_a ? s.a : s.b;
+      const Point& pa = mesh_.point(apex);
+      const Point& pb = mesh_.point(fixed_a ? s.b : s.a);
+      const double length = std::sqrt(squared_length(pa, pb));
+      const int exponent = static_cast<int>(std::ceil(std::log2(length / 3.0)));
+      const double distance = std::ldexp(1.0, exponent);
+      if (distance > 0.0 && distance < length) {
+        const double f = distance / length;
+        const Point p{pa.x + f * (pb.x - pa.x), pa.y + f * (pb.y - pa.y)};
+        const double parameter =
+            fixed_a ? s.s_a + f * (s.s_b - s.s_a) : s.s_b - f * (s.s_b - s.s_a);
+        return {p, parameter, {apex, exponent}};
+      }
+    }
+    const double mid = 0.5 * (s.s_a + s.s_b);
+    if (curve.is_straight()) {
+      const Point& pa = mesh_.point(s.a);
+      const Point& pb = mesh_.point(s.b);
+      return {{0.5 * (pa.x + pb.x), 0.5 * (pa.y + pb.y)}, mid, {}};
+    }
+    return {curve.point(mid), mid, {}};
+  }
+
+  void split_segment(std::uint32_t index) {
+    const ConstraintSegment s = boundary_.segments[index];
+    const SplitPoint split = split_point(s);
+    const std::uint64_t key = edge_key(s.a, s.b);
+    if (split.position == mesh_.point(s.a) || split.position == mesh_.point(s.b) ||
+        !(split.parameter > s.s_a && split.parameter < s.s_b)) {
+      unsplittable_.insert(key);
+      return;
+    }
+    const HalfEdge h = find_half_edge(mesh_, s.a, s.b);
+    if (h == kInvalid) throw Error(ErrorCode::kInternal, "a constraint segment is missing");
+    mesh_.set_constrained(h, false);
+    const Location where = locate_from_vertex(mesh_, s.a, split.position, steps_);
+    if (where.kind == LocationKind::kOnVertex) {
+      // Rounded onto a node: the segment is as short as the doubles allow near it.
+      mesh_.set_constrained(h, true);
+      unsplittable_.insert(key);
+      return;
+    }
+    segment_of_.erase(key);
+    changed_.clear();
+    removed_.clear();
+
+    const VertexId m = insert_on_segment(s, split.position, where);
+    if (m >= shells_.size()) shells_.resize(m + m / 2 + 64);
+    shells_[m] = split.shell;
+    ++stats_.segment_splits;
+
+    // The halves, each split again on its curve while it is not an edge.
+    struct Piece {
+      ConstraintSegment segment;
+      int depth;
+    };
+    std::vector<Piece> work{{{m, s.b, s.edge, split.parameter, s.s_b}, 0},
+                            {{s.a, m, s.edge, s.s_a, split.parameter}, 0}};
+    bool first = true;
+    new_segments_.clear();
+    while (!work.empty()) {
+      const Piece piece = work.back();
+      work.pop_back();
+      const ConstraintSegment& half = piece.segment;
+      const HalfEdge e = find_half_edge(mesh_, half.a, half.b);
+      if (e != kInvalid) {
+        mesh_.set_constrained(e, true);
+        const std::uint32_t id =
+            first ? index : static_cast<std::uint32_t>(boundary_.segments.size());
+        if (first) {
+          boundary_.segments[index] = half;
+        } else {
+          boundary_.segments.push_back(half);
+        }
+        first = false;
+        segment_of_[edge_key(half.a, half.b)] = id;
+        new_segments_.push_back(half);
+        continue;
+      }
+      if (piece.depth >= 40) {
+        throw Error(ErrorCode::kLimitReached,
+                    "a split boundary segment could not be recovered after 40 further splits");
+      }
+      const double mid = 0.5 * (half.s_a + half.s_b);
+      const Point p = curves_[half.edge].point(mid);
+      const VertexId extra =
+          insert_on_segment(half, p, locate_from_vertex(mesh_, half.a, p, steps_));
+      ++stats_.segment_splits;
+      work.push_back({{extra, half.b, half.edge, mid, half.s_b}, piece.depth + 1});
+      work.push_back({{half.a, extra, half.edge, half.s_a, mid}, piece.depth + 1});
+    }
+    relabel_around_new_segments();
+    after_insertion(changed_, removed_);
+  }
+
+  // Inserts a node of segment s (whose constrained edge is released) as a free node at `where`;
+  // collects the triangles changed and removed.
+  VertexId insert_on_segment(const ConstraintSegment& s, const Point& p, const Location& where) {
+    const double weight = 0.5 * (mesh_.weight(s.a) + mesh_.weight(s.b));
+    const VertexId v = mesh_.add_vertex(p, weight, kVertexBoundary);
+    const InsertOutcome outcome = inserter_.insert(v, where);
+    if (!outcome.inserted || outcome.split_a != kInvalid) {
+      std::ostringstream text;
+      text.precision(17);
+      text << "a node splitting the boundary of edge " << s.edge << " at (" << p.x << ", " << p.y
+           << ") " << (outcome.inserted ? "falls on another constrained edge" : "hits a node");
+      throw Error(ErrorCode::kInvalidDomain, text.str());
+    }
+    const auto changed = inserter_.changed_triangles();
+    changed_.insert(changed_.end(), changed.begin(), changed.end());
+    const auto removed = inserter_.removed_triangles();
+    removed_.insert(removed_.end(), removed.begin(), removed.end());
+    return v;
+  }
+
+  // A split mixes the triangles of the segment's two sides; the ones it changed take the label
+  // of the side of a new half they can reach without crossing a constrained edge.
+  void relabel_around_new_segments() {
+    ++stamp_;
+    if (stamps_.size() < mesh_.triangle_capacity()) stamps_.resize(mesh_.triangle_capacity(), 0);
+    for (const TriangleId t : changed_) {
+      if (mesh_.is_live(t)) stamps_[t] = stamp_;
+    }
+    const std::uint32_t done = stamp_ + 1;
+    ++stamp_;
+    std::vector<TriangleId> stack;
+    for (const ConstraintSegment& half : new_segments_) {
+      const HalfEdge h = find_half_edge(mesh_, half.a, half.b);
+      for (const auto& [side, which] : {std::pair{h, Side::kLeft}, {mesh_.twin(h), Side::kRight}}) {
+        if (side == kInvalid) continue;
+        const FaceId face = faces_.face(half.edge, which);
+        const int label = faces_.faces[face].filled ? static_cast<int>(face) : kEmptyFace;
+        const TriangleId t = triangle_of(side);
+        if (stamps_[t] != done - 1) continue;
+        stamps_[t] = done;
+        mesh_.set_region(t, label);
+        stack.push_back(t);
+        while (!stack.empty()) {
+          const TriangleId u = stack.back();
+          stack.pop_back();
+          for (int k = 0; k < 3; ++k) {
+            const HalfEdge g = mesh_.twin(half_edge(u, k));
+            if (g == kInvalid || mesh_.is_constrained(half_edge(u, k))) continue;
+            const TriangleId w = triangle_of(g);
+            if (stamps_[w] != done - 1) continue;
+            stamps_[w] = done;
+            mesh_.set_region(w, label);
+            stack.push_back(w);
+          }
+        }
+      }
+    }
+  }
+
+  // --- the end ----------------------------------------------------------------------------
+  void count_leftovers() {
+    for (TriangleId t = 0; t < mesh_.triangle_capacity(); ++t) {
+      if (!mesh_.is_live(t) || !filled(t)) continue;
+      const Assessment a = assess(t);
+      if (a.exemption == Exemption::kSmallAngle) {
+        ++stats_.left_small_angle;
+      } else if (a.exemption == Exemption::kMinArea) {
+        if (raw_fails(t)) ++stats_.left_min_area;
+      } else if (a.key < threshold_) {
+        if (t < cancelled_.size() && cancelled_[t]) {
+          ++stats_.left_cancelled;
+        } else {
+          ++stats_.left_by_limit;
+        }
+      }
+    }
+  }
+
+  // Whether t fails the criterion itself, minimum-area rule aside.
+  [[nodiscard]] bool raw_fails(TriangleId t) {
+    const double saved = min_area_;
+    min_area_ = 0.0;
+    const bool fails = assess(t).key < threshold_;
+    min_area_ = saved;
+    return fails;
+  }
+
+  BoundaryTriangulation& boundary_;
+  Triangulation& mesh_;
+  const Domain& domain_;
+  const Subdivision& faces_;
+  const RefineOptions& options_;
+  const bool guaranteed_;
+  Placement placement_;
+  const double threshold_;
+  // Weights are lengths (§5.2.1) for the weighted criterion and the guaranteed mode's sizes.
+  const bool length_weights_;
+  PointInserter inserter_;
+  std::vector<Curve> curves_;
+
+  double min_ratio_ = 0.0;
+  double offcentre_angle_ = 30.0;
+  double min_area_ = 0.0;
+  SpacingGrid grid_;
+  std::vector<double> region_bound_;
+
+  TriangleHeap heap_;
+  std::vector<std::uint8_t> cancelled_;
+  std::unordered_map<std::uint64_t, std::uint32_t> segment_of_;
+  std::unordered_set<std::uint64_t> unsplittable_;
+  std::vector<std::pair<VertexId, VertexId>> queue_;
+  std::vector<std::pair<VertexId, VertexId>> pending_;
+  std::vector<ShellTag> shells_;
+
+  std::vector<TriangleId> changed_;
+  std::vector<TriangleId> removed_;
+  std::vector<ConstraintSegment> new_segments_;
+  std::vector<std::uint32_t> stamps_;
+  std::uint32_t stamp_ = 0;
+  std::uint64_t steps_ = 0;
+  RefineStats stats_;
+};
+
+}  // namespace
+
+RefineStats refine(BoundaryTriangulation& boundary, const Domain& domain, const Subdivision& faces,
+                   const RefineOptions& options) {
+  check_options(options);
+  if (options.mode == RefineMode::kNone) return {};
+  Refiner refiner(boundary, domain, faces, options);
+  return refiner.run();
+}
+
+}  // namespace planemesh

@@ -1,0 +1,198 @@
+// Applies a node order to a Mesh: the per-vertex arrays move, the references are rewritten, and
+// the triangles are reordered to follow the nodes so that a solver walking the elements in order
+// touches the nodes (and the matrix rows) in order too. The triangle order is a counting sort by
+// lowest vertex followed by an insertion sort of each bucket, whose size is at most the degree
+// of that vertex: linear in the mesh size.
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cstddef>
+#include <string>
+
+#include "planemesh/error.hpp"
+#include "planemesh/renumber.hpp"
+
+namespace planemesh {
+
+namespace {
+
+struct NamedMethod {
+  RenumberMethod method;
+  std::string_view name;
+};
+
+constexpr std::array<NamedMethod, 4> kMethods{{
+    {RenumberMethod::kNone, "none"},
+    {RenumberMethod::kBfs, "bfs"},
+    {RenumberMethod::kBfsDistance, "bfs-distance"},
+    {RenumberMethod::kRcm, "rcm"},
+}};
+
+[[noreturn]] void fail(const std::string& message) {
+  throw Error(ErrorCode::kInvalidInput, "cannot renumber the mesh: " + message);
+}
+
+// Everything but the triangles' vertex references, which renumbering_order checks.
+void check_arrays(const Mesh& mesh) {
+  const std::size_t n = mesh.points.size();
+  const std::size_t t = mesh.triangles.size();
+  if (mesh.attribute_count < 0) fail("negative attribute count");
+  if (mesh.point_attributes.size() != n * static_cast<std::size_t>(mesh.attribute_count)) {
+    fail(std::to_string(mesh.point_attributes.size()) + " point attributes for " +
+         std::to_string(n) + " vertices of " + std::to_string(mesh.attribute_count) +
+         " attributes");
+  }
+  if (!mesh.point_markers.empty() && mesh.point_markers.size() != n) {
+    fail(std::to_string(mesh.point_markers.size()) + " point markers for " + std::to_string(n) +
+         " vertices");
+  }
+  if (!mesh.neighbors.empty() && mesh.neighbors.size() != t) {
+    fail(std::to_string(mesh.neighbors.size()) + " neighbour triples for " + std::to_string(t) +
+         " triangles");
+  }
+  if (!mesh.triangle_regions.empty() && mesh.triangle_regions.size() != t) {
+    fail(std::to_string(mesh.triangle_regions.size()) + " triangle regions for " +
+         std::to_string(t) + " triangles");
+  }
+  for (std::size_t i = 0; i < mesh.neighbors.size(); ++i) {
+    for (const TriangleId u : mesh.neighbors[i]) {
+      if (u != kInvalid && u >= t) {
+        fail("triangle " + std::to_string(i) + " has neighbour " + std::to_string(u) + " of " +
+             std::to_string(t) + " triangles");
+      }
+    }
+  }
+  for (std::size_t i = 0; i < mesh.segments.size(); ++i) {
+    const MeshSegment& s = mesh.segments[i];
+    if (s.a >= n || s.b >= n) {
+      fail("segment " + std::to_string(i) + " (" + std::to_string(s.a) + ", " +
+           std::to_string(s.b) + ") refers to a vertex beyond the " + std::to_string(n) +
+           " vertices");
+    }
+  }
+}
+
+void move_vertices(Mesh& mesh, const std::vector<VertexId>& new_id) {
+  const std::size_t n = mesh.points.size();
+  std::vector<Point> points(n);
+  for (std::size_t v = 0; v < n; ++v) points[new_id[v]] = mesh.points[v];
+  mesh.points.swap(points);
+  if (mesh.attribute_count > 0) {
+    const auto width = static_cast<std::size_t>(mesh.attribute_count);
+    std::vector<double> attributes(mesh.point_attributes.size());
+    for (std::size_t v = 0; v < n; ++v) {
+      std::copy_n(mesh.point_attributes.begin() + static_cast<std::ptrdiff_t>(v * width), width,
+                  attributes.begin() + static_cast<std::ptrdiff_t>(new_id[v] * width));
+    }
+    mesh.point_attributes.swap(attributes);
+  }
+  if (!mesh.point_markers.empty()) {
+    std::vector<int> markers(n);
+    for (std::size_t v = 0; v < n; ++v) markers[new_id[v]] = mesh.point_markers[v];
+    mesh.point_markers.swap(markers);
+  }
+  for (auto& t : mesh.triangles) {
+    for (VertexId& v : t) v = new_id[v];
+  }
+  for (MeshSegment& s : mesh.segments) {
+    s.a = new_id[s.a];
+    s.b = new_id[s.b];
+  }
+}
+
+std::array<VertexId, 3> sorted_corners(const std::array<VertexId, 3>& t) {
+  std::array<VertexId, 3> s = t;
+  if (s[0] > s[1]) std::swap(s[0], s[1]);
+  if (s[1] > s[2]) std::swap(s[1], s[2]);
+  if (s[0] > s[1]) std::swap(s[0], s[1]);
+  return s;
+}
+
+// The old triangle ids in their new order.
+std::vector<TriangleId> triangle_order(const Mesh& mesh) {
+  const std::size_t n = mesh.points.size();
+  const auto count = static_cast<TriangleId>(mesh.triangles.size());
+  std::vector<std::array<VertexId, 3>> keys(count);
+  std::vector<std::size_t> bucket(n + 1, 0);
+  for (TriangleId t = 0; t < count; ++t) {
+    keys[t] = sorted_corners(mesh.triangles[t]);
+    ++bucket[keys[t][0] + 1];
+  }
+  for (std::size_t v = 0; v < n; ++v) bucket[v + 1] += bucket[v];
+  std::vector<TriangleId> order(count);
+  std::vector<std::size_t> fill(bucket.begin(), bucket.end() - 1);
+  for (TriangleId t = 0; t < count; ++t) order[fill[keys[t][0]]++] = t;
+  // Within a bucket by the other two corners; the strict comparison keeps equal keys in their
+  // old order.
+  for (std::size_t v = 0; v < n; ++v) {
+    for (std::size_t j = bucket[v] + 1; j < bucket[v + 1]; ++j) {
+      const TriangleId t = order[j];
+      std::size_t p = j;
+      for (; p > bucket[v] && keys[t] < keys[order[p - 1]]; --p) order[p] = order[p - 1];
+      order[p] = t;
+    }
+  }
+  return order;
+}
+
+void move_triangles(Mesh& mesh, const std::vector<TriangleId>& order) {
+  const std::size_t count = order.size();
+  std::vector<TriangleId> new_index(count);
+  for (std::size_t i = 0; i < count; ++i) new_index[order[i]] = static_cast<TriangleId>(i);
+  std::vector<std::array<VertexId, 3>> triangles(count);
+  for (std::size_t i = 0; i < count; ++i) triangles[i] = mesh.triangles[order[i]];
+  mesh.triangles.swap(triangles);
+  if (!mesh.neighbors.empty()) {
+    std::vector<std::array<TriangleId, 3>> neighbors(count);
+    for (std::size_t i = 0; i < count; ++i) {
+      for (std::size_t k = 0; k < 3; ++k) {
+        const TriangleId u = mesh.neighbors[order[i]][k];
+        neighbors[i][k] = u == kInvalid ? kInvalid : new_index[u];
+      }
+    }
+    mesh.neighbors.swap(neighbors);
+  }
+  if (!mesh.triangle_regions.empty()) {
+    std::vector<int> regions(count);
+    for (std::size_t i = 0; i < count; ++i) regions[i] = mesh.triangle_regions[order[i]];
+    mesh.triangle_regions.swap(regions);
+  }
+}
+
+}  // namespace
+
+std::string_view renumber_method_name(RenumberMethod method) {
+  for (const NamedMethod& entry : kMethods) {
+    if (entry.method == method) return entry.name;
+  }
+  throw Error(ErrorCode::kInternal, "renumber_method_name: invalid RenumberMethod value " +
+                                        std::to_string(static_cast<int>(method)));
+}
+
+RenumberMethod parse_renumber_method(std::string_view name) {
+  std::string accepted;
+  for (const NamedMethod& entry : kMethods) {
+    if (entry.name == name) return entry.method;
+    if (!accepted.empty()) accepted += ", ";
+    accepted += entry.name;
+  }
+  throw Error(ErrorCode::kInvalidInput, "unknown renumbering method '" + std::string(name) +
+                                            "' (expected one of: " + accepted + ")");
+}
+
+RenumberStats renumber(Mesh& mesh, RenumberMethod method) {
+  check_arrays(mesh);
+  RenumberStats stats;
+  stats.before = matrix_profile(mesh);
+  const auto begin = std::chrono::steady_clock::now();
+  if (method != RenumberMethod::kNone) {
+    const std::vector<VertexId> new_id = renumbering_order(mesh, method);
+    move_vertices(mesh, new_id);
+    move_triangles(mesh, triangle_order(mesh));
+  }
+  stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  stats.after = method == RenumberMethod::kNone ? stats.before : matrix_profile(mesh);
+  return stats;
+}
+
+}  // namespace planemesh
