@@ -1,6 +1,8 @@
-// `planemesh mesh` on every real domain of the shared corpus, by both recovery methods, checked
-// by the independent mesh checker: all segments present, no overlap, nothing in holes, exact
-// area. The one corpus file with crossing segments must be refused with the validation error.
+// `planemesh mesh` on every real domain of the shared corpus, checked by the independent mesh
+// checker: the constrained triangulation by both recovery methods (all segments present, no
+// overlap, nothing in holes, exact area) and the guaranteed-quality mesh at 30 degrees (the same,
+// and no angle below 30 degrees but those a smaller input angle forces). The one corpus file with
+// crossing segments must be refused with the validation error.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -12,7 +14,9 @@ namespace {
 
 struct CorpusCase {
   std::string file;
-  std::string recovery;
+  std::string name;     // of the variant
+  std::string options;  // of planemesh mesh
+  std::string checks;   // of meshcheck
 };
 
 std::vector<CorpusCase> corpus_cases() {
@@ -25,9 +29,15 @@ std::vector<CorpusCase> corpus_cases() {
   }
   std::sort(files.begin(), files.end());
   for (const auto& f : files) {
-    for (const char* method : {"split", "swap"}) cases.push_back({f, method});
+    cases.push_back({f, "split", "--refine none --recovery split", ""});
+    cases.push_back({f, "swap", "--refine none --recovery swap", ""});
+    cases.push_back({f, "angle30", "--min-angle 30", "--min-angle 30"});
   }
   return cases;
+}
+
+void PrintTo(const CorpusCase& c, std::ostream* os) {
+  *os << c.file << " (" << c.name << ")";
 }
 
 class Corpus : public ::testing::TestWithParam<CorpusCase> {};
@@ -37,11 +47,10 @@ TEST_P(Corpus, MeshPassesTheIndependentChecker) {
   ASSERT_TRUE(shared);
   const CorpusCase& c = GetParam();
   const auto poly = *shared / "corpus" / (c.file + ".poly");
-  const auto dir = testing::scratch_dir("corpus-" + c.file + "-" + c.recovery);
+  const auto dir = testing::scratch_dir("corpus-" + c.file + "-" + c.name);
   const auto out = dir / "mesh.ele";
-  const auto run =
-      testing::run_command(testing::cli_path().string() + " mesh --quiet " + poly.string() +
-                           " --recovery " + c.recovery + " -o " + out.string());
+  const auto run = testing::run_command(testing::cli_path().string() + " mesh --quiet " +
+                                        poly.string() + " " + c.options + " -o " + out.string());
   if (c.file == "issm_greenland") {
     // The outline crosses itself between its 1-based segments 705 and 707.
     EXPECT_EQ(run.status, 1) << run.err;
@@ -50,16 +59,16 @@ TEST_P(Corpus, MeshPassesTheIndependentChecker) {
     EXPECT_FALSE(std::filesystem::exists(out));
   } else {
     ASSERT_EQ(run.status, 0) << run.err;
-    const auto check =
-        testing::run_command("python3 " + (*shared / "tools" / "meshcheck.py").string() +
-                             " --check-regions --poly " + poly.string() + " " + out.string());
+    const auto check = testing::run_command(
+        "python3 " + (*shared / "tools" / "meshcheck.py").string() + " --check-regions " +
+        c.checks + " --poly " + poly.string() + " " + out.string());
     EXPECT_EQ(check.status, 0) << check.out << check.err;
   }
   std::filesystem::remove_all(dir);
 }
 
 std::string case_name(const ::testing::TestParamInfo<CorpusCase>& info) {
-  return info.param.file + "_" + info.param.recovery;
+  return info.param.file + "_" + info.param.name;
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedCorpus, Corpus, ::testing::ValuesIn(corpus_cases()), case_name);

@@ -143,6 +143,7 @@ INSTANTIATE_TEST_SUITE_P(Pipeline, Methods,
 TEST(Pipeline, BoundaryNodeCountIsExact) {
   MeshOptions options;
   options.discretize.boundary_nodes = 96;
+  options.refine.mode = RefineMode::kNone;  // refinement would split encroached segments
   Domain square;
   for (const Point p : {Point{0, 0}, Point{1, 0}, Point{1, 1}, Point{0, 1}}) square.add_vertex(p);
   for (VertexId v = 0; v < 4; ++v) square.add_edge(v, (v + 1) % 4);
@@ -179,6 +180,24 @@ TEST(Pipeline, ToleratedSlipsGiveWarningsAndAValidMesh) {
   bool uses_5 = false;
   for (const auto& s : result.mesh.segments) uses_5 |= s.a == 5 || s.b == 5;
   EXPECT_TRUE(uses_5) << "the split vertex is on the boundary";
+}
+
+TEST(Pipeline, NonFiniteVertexIsLeftToValidation) {
+  // Repair looks for vertices on the straight edges; an edge to a NaN vertex has no line to
+  // look along, and validate() is the one to name the vertex.
+  Domain domain;
+  for (const Point p : {Point{0, 0}, Point{std::nan(""), 0}, Point{0, 1}, Point{0.5, 0}})
+    domain.add_vertex(p);
+  for (VertexId v = 0; v < 3; ++v) domain.add_edge(v, (v + 1) % 3);
+  const RepairResult repaired = repair_domain(domain);
+  EXPECT_EQ(repaired.domain.edges.size(), 3u);
+  try {
+    (void)generate(domain, {});
+    FAIL() << "expected an invalid-domain error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::kInvalidDomain);
+    EXPECT_NE(std::string(e.what()).find("non-finite"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Pipeline, CrossingEdgesAreRefusedWithTheirIds) {
