@@ -50,7 +50,8 @@ enum class QualityCriterion : std::uint8_t {
 
 // Signed area (positive counter-clockwise), in floating point.
 [[nodiscard]] double signed_area(const Point& a, const Point& b, const Point& c);
-// The smallest inner angle, in degrees (0 for a degenerate triangle).
+// The smallest inner angle, in degrees (0 for a degenerate triangle). Angles are geometric: a
+// clockwise triangle has the same angles as its counter-clockwise twin.
 [[nodiscard]] double min_angle_degrees(const Point& a, const Point& b, const Point& c);
 [[nodiscard]] double max_angle_degrees(const Point& a, const Point& b, const Point& c);
 // Circumcentre, in floating point; the caller checks that the triangle is not degenerate.
@@ -65,12 +66,14 @@ enum class QualityCriterion : std::uint8_t {
 class SpacingGrid {
  public:
   struct Options {
+    // Caps the grid nodes, columns() * rows() (and so the cells); at least 9, a 3 x 3 grid.
     std::size_t max_cells = 1u << 20;
   };
 
   SpacingGrid() = default;
   // `points` are the mesh vertices, `boundary_edges` the boundary edges as vertex pairs.
-  // Throws Error(kInvalidInput) when there is no boundary edge of positive length.
+  // Throws Error(kInvalidInput) when there is no boundary edge of positive length, when an edge
+  // names a missing or non-finite point, or when max_cells is below 9.
   SpacingGrid(std::span<const Point> points,
               std::span<const std::array<std::uint32_t, 2>> boundary_edges, const Options& options);
   SpacingGrid(std::span<const Point> points,
@@ -102,7 +105,7 @@ struct QualityStats {
   double mean_alpha = 0.0;
   double min_angle = 0.0;  // degrees
   double max_angle = 0.0;  // degrees
-  double min_area = 0.0;
+  double min_area = 0.0;   // signed: negative when a triangle is inverted
   double max_area = 0.0;
   // Triangles by smallest angle, in bins of 10 degrees: [0, 10), [10, 20), ... [50, 60].
   std::array<std::size_t, 6> min_angle_histogram{};

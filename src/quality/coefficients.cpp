@@ -8,8 +8,9 @@
 // Two identities are used on purpose. Heron's formula, S^2 = p (p - a)(p - b)(p - c), turns the
 // semiperimeter product into 27 S^2 / p^4: forming p - a directly cancels catastrophically on
 // needles, while S comes from a cross product of edge vectors that keeps its relative accuracy.
-// And the incircle-area coefficient 3 sqrt(3) r^2 / S equals the inradius-semiperimeter one
-// 3 sqrt(3) r / p (r = S / p); both are kept because the paper and the command line name both.
+// And with r = S / p the incircle-area coefficient 3 sqrt(3) r^2 / S equals the
+// inradius-semiperimeter one 3 sqrt(3) r / p (the semiperimeter product is its square); all are
+// kept because the paper and the command line name them, and they rank the same way.
 #include "planemesh/quality.hpp"
 
 #include <algorithm>
@@ -104,26 +105,26 @@ double shape_quality(QualityCriterion criterion, const Point& a, const Point& b,
   if (criterion == QualityCriterion::kAlpha) return alpha_quality(a, b, c);
   if (!counter_clockwise(a, b, c)) return 0.0;
 
-  const double area = std::abs(signed_area(a, b, c));
+  // In units of the semiperimeter p, q = r / p = S / p^2 and l / p for the edge lengths, so that
+  // no product of three lengths appears: it would underflow or overflow long before the squares
+  // in the area and the lengths do.
   const double la = std::sqrt(squared_distance(b, c));
   const double lb = std::sqrt(squared_distance(c, a));
   const double lc = std::sqrt(squared_distance(a, b));
   const double p = 0.5 * (la + lb + lc);
-  const double r = area / p;
+  const double q = std::abs(signed_area(a, b, c)) / p / p;
 
   switch (criterion) {
-    case QualityCriterion::kRadiusRatio: {
-      const double circumradius = la * lb * lc / (4.0 * area);
-      return 2.0 * r / circumradius;
-    }
+    case QualityCriterion::kRadiusRatio:  // 2 r / R with R = la lb lc / (4 S)
+      return 8.0 * q * q / ((la / p) * (lb / p) * (lc / p));
     case QualityCriterion::kInradiusSemiperimeter:
-      return 3.0 * kSqrt3 * r / p;
-    case QualityCriterion::kIncircleArea:
-      return 3.0 * kSqrt3 / std::numbers::pi * (std::numbers::pi * r * r) / area;
-    case QualityCriterion::kSemiperimeterProduct:
-      return 27.0 * (area / p) * (area / p) / (p * p);
+      return 3.0 * kSqrt3 * q;
+    case QualityCriterion::kIncircleArea:  // pi r^2 / S = pi q
+      return 3.0 * kSqrt3 / std::numbers::pi * (std::numbers::pi * q);
+    case QualityCriterion::kSemiperimeterProduct:  // (p - a)(p - b)(p - c) = S^2 / p
+      return 27.0 * q * q;
     case QualityCriterion::kInradiusLongestEdge:
-      return 2.0 * kSqrt3 * r / std::max({la, lb, lc});
+      return 2.0 * kSqrt3 * q / (std::max({la, lb, lc}) / p);
     default:
       break;
   }

@@ -64,16 +64,17 @@ double node_count(double width, double height, double cell) {
   return (cells_along(width, cell) + 1.0) * (cells_along(height, cell) + 1.0);
 }
 
-// One grid of the multigrid pyramid. The finest level is the true problem: free nodes and
-// nodes fixed at their boundary value. On the coarser levels no node is fixed; the boundary acts
-// through a spring to zero per node instead (see coarsen()), and f is the right-hand side.
+// One grid of the multigrid pyramid, viewing arrays owned elsewhere. The finest level is the
+// true problem: free nodes and nodes fixed at their boundary value. On the coarser levels no
+// node is fixed; the boundary acts through a spring to zero per node instead (see coarsen()),
+// and f is the right-hand side.
 struct Level {
   std::size_t nx = 0;
   std::size_t ny = 0;
-  LargeArray<double> u;
-  LargeArray<std::uint8_t> fixed;  // finest level only
-  LargeArray<double> spring;       // coarse levels only
-  LargeArray<double> f;            // coarse levels only
+  double* u = nullptr;
+  const std::uint8_t* fixed = nullptr;  // finest level only
+  double* spring = nullptr;             // coarse levels only
+  double* f = nullptr;                  // coarse levels only
 };
 
 // The operator is the graph Laplacian of the grid, (L u)_k = deg_k u_k - (sum of the neighbours
@@ -86,11 +87,11 @@ struct Level {
 // dependent operations along a row). The black nodes of row j - 1 are updated right after the
 // red nodes of row j, the last red row they depend on, which gives the same result as two
 // separate passes with one sweep through memory.
-void relax_row(Level& level, std::size_t j, std::size_t colour) {
+void relax_row(const Level& level, std::size_t j, std::size_t colour) {
   const std::size_t nx = level.nx;
   const std::size_t ny = level.ny;
-  double* u = level.u.data();
-  const bool finest = !level.fixed.empty();
+  double* u = level.u;
+  const bool finest = level.fixed != nullptr;
   const auto border = [&](std::size_t i) {
     const std::size_t k = j * nx + i;
     if (finest && level.fixed[k]) return;
@@ -112,14 +113,14 @@ void relax_row(Level& level, std::size_t j, std::size_t colour) {
   const std::size_t first = row + (start == 0 ? 2 : 1);
   const std::size_t last = row + nx - 1;
   if (finest) {
-    const std::uint8_t* fixed = level.fixed.data();
+    const std::uint8_t* fixed = level.fixed;
     for (std::size_t k = first; k < last; k += 2) {
       const double mean = 0.25 * ((u[k - 1] + u[k + 1]) + (u[k - nx] + u[k + nx]));
       u[k] = fixed[k] ? u[k] : mean;
     }
   } else {
-    const double* f = level.f.data();
-    const double* spring = level.spring.data();
+    const double* f = level.f;
+    const double* spring = level.spring;
     for (std::size_t k = first; k < last; k += 2) {
       u[k] = (f[k] + (u[k - 1] + u[k + 1]) + (u[k - nx] + u[k + nx])) / (4.0 + spring[k]);
     }
@@ -127,7 +128,7 @@ void relax_row(Level& level, std::size_t j, std::size_t colour) {
   if ((nx - 1 + start) % 2 == 0) border(nx - 1);
 }
 
-void relax(Level& level) {
+void relax(const Level& level) {
   for (std::size_t j = 0; j < level.ny; ++j) {
     relax_row(level, j, 0);
     if (j > 0) relax_row(level, j - 1, 1);
@@ -140,8 +141,8 @@ void residual_row(const Level& level, std::size_t j, std::size_t first, std::siz
                   double* out) {
   const std::size_t nx = level.nx;
   const std::size_t ny = level.ny;
-  const double* u = level.u.data();
-  const bool finest = !level.fixed.empty();
+  const double* u = level.u;
+  const bool finest = level.fixed != nullptr;
   for (std::size_t i = first; i < first + count; ++i) {
     const std::size_t k = j * nx + i;
     if (finest && level.fixed[k]) {
@@ -165,7 +166,7 @@ void residual_row(const Level& level, std::size_t j, std::size_t first, std::siz
 // the fine rows held at a time stay short on long, thin grids.
 template <std::size_t kChannels, typename FillRows>
 void restrict_rows(const Level& fine, std::size_t coarse_nx, std::size_t coarse_ny,
-                   FillRows fill_rows, const std::array<LargeArray<double>*, kChannels>& out) {
+                   FillRows fill_rows, const std::array<double*, kChannels>& out) {
   using Rows = std::array<double*, kChannels>;
   constexpr std::size_t kBlock = 512;  // coarse columns per block
   constexpr std::size_t kWidth = 2 * kBlock + 1;
@@ -204,7 +205,7 @@ void restrict_rows(const Level& fine, std::size_t coarse_nx, std::size_t coarse_
           return sum;
         };
         for (std::size_t c = 0; c < kChannels; ++c) {
-          (*out[c])[jc * coarse_nx + ic] =
+          out[c][jc * coarse_nx + ic] =
               along(centre[c]) + 0.5 * (along(above[c]) + along(below[c]));
         }
       }
@@ -224,23 +225,16 @@ void restrict_rows(const Level& fine, std::size_t coarse_nx, std::size_t coarse_
 // coarse cell, so that a small hole looks much larger than it is and the coarse corrections
 // are poor around it; the springs keep a boundary's weight where it is on every level, and no
 // coarse problem can become singular.
-Level coarsen(const Level& fine) {
-  Level coarse;
-  coarse.nx = fine.nx / 2 + 1;
-  coarse.ny = fine.ny / 2 + 1;
-  const std::size_t size = coarse.nx * coarse.ny;
-  coarse.u.assign(size, 0.0);
-  coarse.spring.resize(size);
-  coarse.f.resize(size);
-  const std::array<LargeArray<double>*, 2> out{&coarse.spring, &coarse.f};
-  if (fine.fixed.empty()) {
+void coarsen(const Level& fine, Level& coarse) {
+  const std::array<double*, 2> out{coarse.spring, coarse.f};
+  if (fine.fixed == nullptr) {
     const auto copy_rows = [&fine](std::size_t j, std::size_t first, std::size_t count,
                                    const std::array<double*, 2>& rows) {
-      std::copy_n(fine.spring.data() + j * fine.nx + first, count, rows[0]);
-      std::copy_n(fine.f.data() + j * fine.nx + first, count, rows[1]);
+      std::copy_n(fine.spring + j * fine.nx + first, count, rows[0]);
+      std::copy_n(fine.f + j * fine.nx + first, count, rows[1]);
     };
     restrict_rows<2>(fine, coarse.nx, coarse.ny, copy_rows, out);
-    return coarse;
+    return;
   }
   const auto boundary_rows = [&fine](std::size_t j, std::size_t first, std::size_t count,
                                      const std::array<double*, 2>& rows) {
@@ -262,16 +256,15 @@ Level coarsen(const Level& fine) {
     }
   };
   restrict_rows<2>(fine, coarse.nx, coarse.ny, boundary_rows, out);
-  return coarse;
 }
 
 // The bilinear interpolation of the coarse values at the free fine nodes, added to them or
 // replacing them.
 template <bool kAdd>
-void prolong(const Level& coarse, Level& fine) {
+void prolong(const Level& coarse, const Level& fine) {
   const std::size_t cx = coarse.nx;
-  const double* c = coarse.u.data();
-  const bool finest = !fine.fixed.empty();
+  const double* c = coarse.u;
+  const bool finest = fine.fixed != nullptr;
   for (std::size_t j = 0; j < fine.ny; ++j) {
     const std::size_t j0 = j / 2 * cx;
     const std::size_t j1 = (j + 1) / 2 * cx;
@@ -292,20 +285,20 @@ void prolong(const Level& coarse, Level& fine) {
 // is a bounded multiple of the finest level's only while each level has about a quarter of the
 // nodes of the one above; on a grid only a few nodes high, where coarsening halves one axis
 // alone, the problem is one-dimensional and a V-cycle serves.
-void cycle(std::vector<Level>& pyramid, std::size_t level) {
-  Level& here = pyramid[level];
+void cycle(const std::vector<Level>& pyramid, std::size_t level) {
+  const Level& here = pyramid[level];
   if (level + 1 == pyramid.size()) {
     for (int s = 0; s < kCoarsestCorrectionSweeps; ++s) relax(here);
     return;
   }
   for (int s = 0; s < kPreSweeps; ++s) relax(here);
-  Level& below = pyramid[level + 1];
+  const Level& below = pyramid[level + 1];
   const auto residual = [&here](std::size_t j, std::size_t first, std::size_t count,
                                 const std::array<double*, 1>& rows) {
     residual_row(here, j, first, count, rows[0]);
   };
-  restrict_rows<1>(here, below.nx, below.ny, residual, {&below.f});
-  std::fill(below.u.begin(), below.u.end(), 0.0);
+  restrict_rows<1>(here, below.nx, below.ny, residual, {below.f});
+  std::fill_n(below.u, below.nx * below.ny, 0.0);
   const bool both_axes = 3 * below.nx * below.ny <= here.nx * here.ny;
   const int coarse_cycles = both_axes ? kCoarseCycles : 1;
   for (int c = 0; c < coarse_cycles; ++c) cycle(pyramid, level + 1);
@@ -313,25 +306,43 @@ void cycle(std::vector<Level>& pyramid, std::size_t level) {
   for (int s = 0; s < kPostSweeps; ++s) relax(here);
 }
 
-// Fills the free nodes of `finest` with the harmonic interpolation of its fixed nodes by full
-// multigrid: from the coarsest level up, each level starts from the interpolated solution of
-// the level below and improves it by one cycle.
-void solve_harmonic(Level& finest, double start_value) {
-  std::vector<Level> pyramid;
-  pyramid.push_back(std::move(finest));
+// Fills the free nodes of `u` (nx by ny nodes) with the harmonic interpolation of its fixed nodes
+// by full multigrid: from the coarsest level up, each level starts from the interpolated
+// solution of the level below and improves it by one cycle.
+void solve_harmonic(std::size_t nx, std::size_t ny, double* u, const std::uint8_t* fixed,
+                    double start_value) {
+  std::vector<Level> pyramid{Level{nx, ny, u, fixed}};
+  std::size_t coarse_nodes = 0;
   while (pyramid.back().nx > kCoarsestWidth || pyramid.back().ny > kCoarsestWidth) {
-    pyramid.push_back(coarsen(pyramid.back()));
+    Level coarse;
+    coarse.nx = pyramid.back().nx / 2 + 1;
+    coarse.ny = pyramid.back().ny / 2 + 1;
+    coarse_nodes += coarse.nx * coarse.ny;
+    pyramid.push_back(coarse);
   }
-  Level& coarsest = pyramid.back();
-  for (std::size_t k = 0; k < coarsest.u.size(); ++k) {
-    if (coarsest.fixed.empty() || !coarsest.fixed[k]) coarsest.u[k] = start_value;
+  // One allocation for every coarse array: large enough for huge pages, whose first touch costs
+  // far less than that of the same memory in 4 KiB pages.
+  LargeArray<double> storage(3 * coarse_nodes, 0.0);
+  double* next = storage.data();
+  for (std::size_t level = 1; level < pyramid.size(); ++level) {
+    Level& coarse = pyramid[level];
+    const std::size_t size = coarse.nx * coarse.ny;
+    coarse.u = next;
+    coarse.spring = next + size;
+    coarse.f = next + 2 * size;
+    next += 3 * size;
+    coarsen(pyramid[level - 1], coarse);
   }
-  for (int s = 0; s < kCoarsestSweeps; ++s) relax(coarsest);
+
+  const Level& coarsest = pyramid.back();
+  for (std::size_t k = 0; k < coarsest.nx * coarsest.ny; ++k) {
+    if (coarsest.fixed == nullptr || !coarsest.fixed[k]) coarsest.u[k] = start_value;
+  }
+  for (int s = 0; s < kCoarsestSweeps; ++s) relax(pyramid.back());
   for (std::size_t level = pyramid.size() - 1; level-- > 0;) {
     prolong<false>(pyramid[level + 1], pyramid[level]);
     cycle(pyramid, level);
   }
-  finest = std::move(pyramid.front());
 }
 
 // Calls visit(i, j) for every cell (i, j) that the segment from (u0, v0) to (u1, v1), in cell
@@ -468,19 +479,17 @@ SpacingGrid::SpacingGrid(std::span<const Point> points,
   origin_ = {survey.box.min.x - 0.5 * (cells_x * cell_ - width),
              survey.box.min.y - 0.5 * (cells_y * cell_ - height)};
 
-  Level grid;
-  grid.nx = columns_;
-  grid.ny = rows_;
-  grid.u.assign(columns_ * rows_, std::numeric_limits<double>::infinity());
-  grid.fixed.assign(columns_ * rows_, 0);
+  // The requested edge length per node, turned into the requested area at the end.
+  values_.assign(columns_ * rows_, std::numeric_limits<double>::infinity());
+  LargeArray<std::uint8_t> fixed(columns_ * rows_, 0);
   for (const Edge& edge : boundary_edges) {
     const double length = edge_length(points, edge);
     if (!(length > 0.0)) continue;
     const auto fix = [&](std::size_t i, std::size_t j) {
       for (const std::size_t k : {j * columns_ + i, j * columns_ + i + 1, (j + 1) * columns_ + i,
                                   (j + 1) * columns_ + i + 1}) {
-        grid.u[k] = std::min(grid.u[k], length);
-        grid.fixed[k] = 1;
+        values_[k] = std::min(values_[k], length);
+        fixed[k] = 1;
       }
     };
     const Point& a = points[edge[0]];
@@ -490,9 +499,8 @@ SpacingGrid::SpacingGrid(std::span<const Point> points,
   }
 
   // Only the coarsest level starts from this value, so that no node is ever left without one.
-  solve_harmonic(grid, survey.length_sum / static_cast<double>(survey.edges));
-
-  values_ = std::move(grid.u);
+  solve_harmonic(columns_, rows_, values_.data(), fixed.data(),
+                 survey.length_sum / static_cast<double>(survey.edges));
   for (double& value : values_) value *= kEquilateralArea * value;
 }
 
