@@ -53,6 +53,9 @@ const char* const kMeshHelp =
     "  --no-min-area                criterion mode: also split triangles smaller than the\n"
     "                               smallest boundary equilateral triangle\n"
     "  --max-inner-nodes N          stop refining after N new nodes; default 20000000\n"
+    "  --renumber NAME              none (keep the input's vertex numbers), bfs (the paper's\n"
+    "                               alternating passes), bfs-distance, or rcm (reverse\n"
+    "                               Cuthill-McKee); default none\n"
     "  --algorithm NAME             bowyer-watson or flip; default bowyer-watson\n"
     "  --order NAME                 brio, hilbert or random; default brio\n"
     "  --seed N                     seed of the random and brio orders; default 1\n"
@@ -165,6 +168,7 @@ MeshOptions mesh_options(Arguments& args) {
   if (auto v = args.value({"--centroid-factor"}))
     refine.centroid_factor = parse_positive("--centroid-factor", *v);
   if (args.flag("--no-min-area")) refine.minimum_area_rule = false;
+  if (auto v = args.value({"--renumber"})) options.renumber = parse_name(*v, parse_renumber_method);
   if (auto v = args.value({"--max-inner-nodes"}))
     refine.max_inner_nodes = parse_unsigned("--max-inner-nodes", *v);
   if (auto v = args.value({"--algorithm"})) {
@@ -208,6 +212,11 @@ int run_mesh(Arguments& args) {
                   stage.stage.c_str(), stage.seconds, stage.vertices, stage.triangles);
     report.info(line);
   }
+  const RenumberStats& numbering = result.renumbering;
+  report.info("matrix bandwidth " + std::to_string(numbering.before.bandwidth) + " -> " +
+              std::to_string(numbering.after.bandwidth) + ", profile " +
+              std::to_string(numbering.before.profile) + " -> " +
+              std::to_string(numbering.after.profile));
   io::OutputFiles files;
   queue_outputs(files, outputs, result.mesh, input.first_index);
   files.commit();

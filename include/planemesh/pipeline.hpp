@@ -7,6 +7,7 @@
 //   triangulate_boundary     Delaunay triangulation + boundary recovery (§4)    (recover.hpp)
 //   refine                   inner nodes by a criterion, or guaranteed angles (§5) (refine.hpp)
 //   remove_obsolete_triangles  holes and outside removed, sub-domain labels (§4.4) (regions.hpp)
+//   renumber                 node order for a solver's matrix (§7)              (renumber.hpp)
 #pragma once
 
 #include <string>
@@ -18,6 +19,7 @@
 #include "planemesh/mesh.hpp"
 #include "planemesh/recover.hpp"
 #include "planemesh/refine.hpp"
+#include "planemesh/renumber.hpp"
 
 namespace planemesh {
 
@@ -25,6 +27,9 @@ struct MeshOptions {
   DiscretizeOptions discretize{};
   BoundaryOptions boundary{};
   RefineOptions refine{};  // its retriangulation follows boundary.delaunay's
+  // kNone keeps the input's vertex numbering (input vertex v is output vertex v, new nodes after
+  // them), as Triangle does; the others number for a small matrix profile.
+  RenumberMethod renumber = RenumberMethod::kNone;
 };
 
 struct StageReport {
@@ -39,6 +44,7 @@ struct MeshResult {
   Subdivision faces;  // of the repaired domain; mesh.triangle_regions are face ids
   std::vector<StageReport> stages;
   RefineStats refinement;
+  RenumberStats renumbering;  // before == after when not renumbered
   Diagnostics diagnostics;
 };
 

@@ -157,6 +157,13 @@ MeshResult generate(const Domain& input, const MeshOptions& options) {
   add_segments(result.mesh, boundary, domain);
   restore_input_numbering(result.mesh, repaired, input.vertices.size());
   result.mesh.region_attributes = region_attributes(domain, result.faces);
+
+  start = Clock::now();
+  result.renumbering = renumber(result.mesh, options.renumber);
+  if (options.renumber != RenumberMethod::kNone) {
+    result.stages.push_back({"renumbering", seconds_since(start), result.mesh.vertex_count(),
+                             result.mesh.triangle_count()});
+  }
   return result;
 }
 
