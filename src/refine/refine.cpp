@@ -19,6 +19,7 @@
 #include "delaunay/locate.hpp"
 #include "delaunay/point_inserter.hpp"
 #include "planemesh/error.hpp"
+#include "refine/bad_triangles.hpp"
 #include "refine/placement.hpp"
 #include "refine/triangle_heap.hpp"
 #include "refine/walk.hpp"
@@ -102,6 +103,7 @@ enum class Exemption : std::uint8_t { kNone, kSmallAngle, kMinArea };
 struct Assessment {
   double key;  // below the threshold: refine
   Exemption exemption;
+  bool skinny = false;  // guaranteed mode: fails the angle bound
 };
 
 // Concentric shells: a node that split a segment next to a domain vertex at a power-of-two
@@ -133,6 +135,7 @@ class Refiner {
     const double angle = options.min_angle_degrees * std::numbers::pi / 180.0;
     // The smallest angle of a triangle is asin(shortest edge / (2 R)).
     min_ratio_ = 2.0 * std::sin(angle);
+    shell_base_ratio2_ = std::pow(2.0 * std::sin(0.5 * angle), 2);
     offcentre_angle_ = options.min_angle_degrees > 0.0 ? options.min_angle_degrees : 30.0;
     curves_.reserve(domain.edges.size());
     for (EdgeId e = 0; e < domain.edges.size(); ++e) curves_.push_back(domain.curve(e));
@@ -279,7 +282,7 @@ class Refiner {
         const int k = shortest == l0 ? 0 : shortest == l1 ? 1 : 2;
         if (forced_by_input_angle(t, k))
           return {key, key < 1.0 ? Exemption::kNone : Exemption::kSmallAngle};
-        key = std::min(key, angle_key);
+        return {std::min(key, angle_key), Exemption::kNone, true};
       }
     }
     return {key, Exemption::kNone};
@@ -297,10 +300,12 @@ class Refiner {
     if (shells_[u].apex == kInvalid || shells_[u].apex != shells_[w].apex ||
         shells_[u].exponent != shells_[w].exponent)
       return false;
-    // u, w and their apex form an isosceles triangle: its apex angle is below 60 degrees
-    // exactly when its base u-w is shorter than its legs. Wider input angles can be mended.
+    // u, w and their apex form an isosceles triangle whose apex angle is below the bound exactly
+    // when its base is shorter than 2 sin(bound / 2) times its legs: only angles below the bound
+    // are left alone, wider ones are mended.
     const Point& apex = mesh_.point(shells_[u].apex);
-    return squared_length(mesh_.point(u), mesh_.point(w)) < squared_length(apex, mesh_.point(u));
+    return squared_length(mesh_.point(u), mesh_.point(w)) <
+           shell_base_ratio2_ * squared_length(apex, mesh_.point(u));
   }
 
   void update(TriangleId t) {
@@ -310,11 +315,31 @@ class Refiner {
       return;
     }
     const Assessment a = assess(t);
-    if (a.key < threshold_ && a.exemption == Exemption::kNone) {
+    const bool bad = a.key < threshold_ && a.exemption == Exemption::kNone;
+    if (guaranteed_) {
+      if (bad) work_.push(t, a.skinny);
+    } else if (bad) {
       heap_.set(t, a.key);
     } else {
       heap_.remove(t);
     }
+  }
+
+  // The next triangle to refine, or kInvalid when none is left.
+  TriangleId next_bad() {
+    if (!guaranteed_) {
+      return heap_.empty() || !(heap_.top_key() < threshold_) ? kInvalid : heap_.top();
+    }
+    for (TriangleId t = work_.pop(); t != kInvalid; t = work_.pop()) {
+      if (!mesh_.is_live(t) || !filled(t) || (t < cancelled_.size() && cancelled_[t])) continue;
+      const Assessment a = assess(t);
+      if (a.key < threshold_ && a.exemption == Exemption::kNone) {
+        // Refining may leave t in place (a segment is split first): it stays listed.
+        work_.push(t, a.skinny);
+        return t;
+      }
+    }
+    return kInvalid;
   }
 
   void cancel(TriangleId t) {
@@ -328,12 +353,14 @@ class Refiner {
   void loop() {
     for (;;) {
       split_queued_segments();
-      if (stats_.node_limit_reached || heap_.empty() || !(heap_.top_key() < threshold_)) return;
+      if (stats_.node_limit_reached) return;
+      const TriangleId t = next_bad();
+      if (t == kInvalid) return;
       if (added() >= options_.max_inner_nodes) {
         stats_.node_limit_reached = true;
         return;
       }
-      refine_triangle(heap_.top());
+      refine_triangle(t);
     }
   }
 
@@ -661,12 +688,14 @@ class Refiner {
   std::vector<Curve> curves_;
 
   double min_ratio_ = 0.0;
+  double shell_base_ratio2_ = 0.0;
   double offcentre_angle_ = 30.0;
   double min_area_ = 0.0;
   SpacingGrid grid_;
   std::vector<double> region_bound_;
 
-  TriangleHeap heap_;
+  TriangleHeap heap_;  // criterion mode: the paper's worst-first order
+  BadTriangles work_;  // guaranteed mode
   std::vector<std::uint8_t> cancelled_;
   std::unordered_map<std::uint64_t, std::uint32_t> segment_of_;
   std::unordered_set<std::uint64_t> unsplittable_;
