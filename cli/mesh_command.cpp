@@ -53,6 +53,13 @@ const char* const kMeshHelp =
     "  --no-min-area                criterion mode: also split triangles smaller than the\n"
     "                               smallest boundary equilateral triangle\n"
     "  --max-inner-nodes N          stop refining after N new nodes; default 20000000\n"
+    "  --improve PASSES             passes of smoothing, swapping and clean-up after\n"
+    "                               refinement; they keep --min-angle but not area bounds;\n"
+    "                               default 0\n"
+    "  --improve-until-stable       repeat passes until a pass gains little\n"
+    "  --smoothing NAME             laplacian, smart (moves that keep the worst angle) or\n"
+    "                               optimise; default smart, the last pass optimise\n"
+    "  --slide-on-curves            let boundary nodes slide along their curve\n"
     "  --renumber NAME              none (keep the input's vertex numbers), bfs (the paper's\n"
     "                               alternating passes), bfs-distance, or rcm (reverse\n"
     "                               Cuthill-McKee); default none\n"
@@ -168,6 +175,19 @@ MeshOptions mesh_options(Arguments& args) {
   if (auto v = args.value({"--centroid-factor"}))
     refine.centroid_factor = parse_positive("--centroid-factor", *v);
   if (args.flag("--no-min-area")) refine.minimum_area_rule = false;
+  if (auto v = args.value({"--improve"})) {
+    const std::uint64_t passes = parse_unsigned("--improve", *v);
+    if (passes > 1000) throw UsageError("option --improve takes at most 1000 passes");
+    options.improve.passes = static_cast<int>(passes);
+  }
+  if (args.flag("--improve-until-stable")) options.improve.until_stable = true;
+  if (auto v = args.value({"--smoothing"})) {
+    const auto name = choice("--smoothing", *v, {"laplacian", "smart", "optimise"});
+    options.improve.smoothing = name == "laplacian" ? SmoothingMethod::kLaplacian
+                                : name == "smart"   ? SmoothingMethod::kSmart
+                                                    : SmoothingMethod::kOptimise;
+  }
+  if (args.flag("--slide-on-curves")) options.improve.slide_on_curves = true;
   if (auto v = args.value({"--renumber"})) options.renumber = parse_name(*v, parse_renumber_method);
   if (auto v = args.value({"--max-inner-nodes"}))
     refine.max_inner_nodes = parse_unsigned("--max-inner-nodes", *v);
@@ -210,6 +230,18 @@ int run_mesh(Arguments& args) {
     char line[160];
     std::snprintf(line, sizeof line, "  %-28s %8.3f s  %9zu vertices %10zu triangles",
                   stage.stage.c_str(), stage.seconds, stage.vertices, stage.triangles);
+    report.info(line);
+  }
+  const ImproveStats& improvement = result.improvement;
+  for (std::size_t i = 0; i <= improvement.passes.size() && !improvement.passes.empty(); ++i) {
+    const PassReport& pass = i == 0 ? improvement.initial : improvement.passes[i - 1];
+    const std::string label = i == 0 ? "before improvement:" : "pass " + std::to_string(i) + ":";
+    char line[200];
+    std::snprintf(line, sizeof line,
+                  "  %s alpha min %.4f mean %.4f, min angle %.2f, nodes of degree <= 4: %zu, "
+                  ">= 8: %zu",
+                  label.c_str(), pass.min_alpha, pass.mean_alpha, pass.min_angle, pass.low_degree,
+                  pass.high_degree);
     report.info(line);
   }
   const RenumberStats& numbering = result.renumbering;

@@ -7,6 +7,7 @@
 //   triangulate_boundary     Delaunay triangulation + boundary recovery (§4)    (recover.hpp)
 //   refine                   inner nodes by a criterion, or guaranteed angles (§5) (refine.hpp)
 //   remove_obsolete_triangles  holes and outside removed, sub-domain labels (§4.4) (regions.hpp)
+//   improve_mesh             smoothing, swapping, topological clean-up (§6)     (improve.hpp)
 //   renumber                 node order for a solver's matrix (§7)              (renumber.hpp)
 #pragma once
 
@@ -16,6 +17,7 @@
 #include "planemesh/discretize.hpp"
 #include "planemesh/domain.hpp"
 #include "planemesh/error.hpp"
+#include "planemesh/improve.hpp"
 #include "planemesh/mesh.hpp"
 #include "planemesh/recover.hpp"
 #include "planemesh/refine.hpp"
@@ -27,6 +29,10 @@ struct MeshOptions {
   DiscretizeOptions discretize{};
   BoundaryOptions boundary{};
   RefineOptions refine{};  // its retriangulation follows boundary.delaunay's
+  // Runs after refinement (not at all with RefineMode::kNone); in the guaranteed mode it keeps
+  // the refinement's angle bound, but not its area bounds. Off unless asked for: its cost is
+  // still several times the refinement's.
+  ImproveOptions improve{.passes = 0};
   // kNone keeps the input's vertex numbering (input vertex v is output vertex v, new nodes after
   // them), as Triangle does; the others number for a small matrix profile.
   RenumberMethod renumber = RenumberMethod::kNone;
@@ -44,6 +50,7 @@ struct MeshResult {
   Subdivision faces;  // of the repaired domain; mesh.triangle_regions are face ids
   std::vector<StageReport> stages;
   RefineStats refinement;
+  ImproveStats improvement;
   RenumberStats renumbering;  // before == after when not renumbered
   Diagnostics diagnostics;
 };

@@ -84,15 +84,15 @@ HalfEdge find_half_edge(const Triangulation& mesh, VertexId a, VertexId b) {
   if (start == kInvalid) return kInvalid;
   // Counter-clockwise first: the half-edge a -> v[i+1] of each triangle around a.
   TriangleId t = start;
-  do {
+  for (;;) {
     const int i = mesh.index_of(t, a);
     if (mesh.vertex(t, next_index(i)) == b) return half_edge(t, prev_index(i));
     if (mesh.vertex(t, prev_index(i)) == b) return mesh.twin(half_edge(t, next_index(i)));
     const HalfEdge across = mesh.twin(half_edge(t, next_index(i)));
     if (across == kInvalid) break;
     t = triangle_of(across);
-  } while (t != start);
-  if (t == start) return kInvalid;
+    if (t == start) return kInvalid;  // all the way round an interior vertex
+  }
   // A boundary vertex: the triangles clockwise from the start were not visited yet.
   t = start;
   for (;;) {

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <chrono>
 #include <sstream>
 
@@ -152,6 +153,19 @@ MeshResult generate(const Domain& input, const MeshOptions& options) {
   (void)remove_obsolete_triangles(boundary, result.faces);
   result.stages.push_back({"obsolete triangles removed", seconds_since(start),
                            boundary.mesh.vertex_count(), boundary.mesh.live_triangle_count()});
+
+  if (options.refine.mode != RefineMode::kNone &&
+      (options.improve.until_stable || options.improve.passes > 0)) {
+    start = Clock::now();
+    ImproveOptions improve_options = options.improve;
+    if (options.refine.mode == RefineMode::kGuaranteed) {
+      improve_options.min_angle_degrees =
+          std::max(improve_options.min_angle_degrees, options.refine.min_angle_degrees);
+    }
+    result.improvement = improve_mesh(boundary, domain, improve_options);
+    result.stages.push_back({"improvement", seconds_since(start), boundary.mesh.vertex_count(),
+                             boundary.mesh.live_triangle_count()});
+  }
 
   result.mesh = to_mesh(boundary.mesh);
   add_segments(result.mesh, boundary, domain);

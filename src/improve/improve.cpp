@@ -1,0 +1,304 @@
+// The driver of the improvement stage: state set-up, the passes, the reports, and the compaction
+// of vertex ids at the end; plus the helpers the methods share.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "improve/improve_internal.hpp"
+
+namespace planemesh {
+
+namespace improve {
+
+void collect_ring(const Triangulation& mesh, VertexId v, Ring& ring) {
+  ring.vertices.clear();
+  ring.triangles.clear();
+  const TriangleId start = mesh.vertex_triangle(v);
+  // Counter-clockwise from the start: for an interior vertex this closes the ring at once. The
+  // next triangle counter-clockwise lies across edge next(i), which runs from vertices[i + 1] to v.
+  TriangleId t = start;
+  for (;;) {
+    const int i = mesh.index_of(t, v);
+    ring.vertices.push_back(mesh.vertex(t, next_index(i)));
+    ring.triangles.push_back(t);
+    const HalfEdge across = mesh.twin(half_edge(t, next_index(i)));
+    if (across == kInvalid) break;
+    t = triangle_of(across);
+    if (t == start) {
+      ring.closed = true;
+      return;
+    }
+  }
+  // An open ring: restart from its clockwise end, across edges prev(i) (from v to vertices[i]).
+  ring.closed = false;
+  ring.vertices.clear();
+  ring.triangles.clear();
+  t = start;
+  for (;;) {
+    const HalfEdge across = mesh.twin(half_edge(t, prev_index(mesh.index_of(t, v))));
+    if (across == kInvalid) break;
+    t = triangle_of(across);
+  }
+  for (;;) {
+    const int i = mesh.index_of(t, v);
+    ring.vertices.push_back(mesh.vertex(t, next_index(i)));
+    ring.triangles.push_back(t);
+    const HalfEdge across = mesh.twin(half_edge(t, next_index(i)));
+    if (across == kInvalid) {
+      ring.vertices.push_back(mesh.vertex(t, prev_index(i)));
+      return;
+    }
+    t = triangle_of(across);
+  }
+}
+
+void Context::add_vertex_slot() {
+  boundary.push_back(0);
+  degree.push_back(0);
+  segment_from.push_back(kInvalid);
+  segment_to.push_back(kInvalid);
+}
+
+const Curve& Context::curve(EdgeId edge) {
+  if (!curves[edge]) curves[edge] = domain.curve(edge);
+  return *curves[edge];
+}
+
+bool flip_is_valid(const Triangulation& mesh, HalfEdge h) {
+  const VertexId a = mesh.apex(h);
+  const VertexId b = mesh.origin(h);
+  const VertexId c = mesh.destination(h);
+  const VertexId d = mesh.apex(mesh.twin(h));
+  return mesh.orient(a, b, d) == Sign::kPositive && mesh.orient(d, c, a) == Sign::kPositive;
+}
+
+bool flip_keeps_guarantee(const Triangulation& mesh, HalfEdge h, double guarantee) {
+  if (guarantee <= 0.0) return true;
+  const HalfEdge g = mesh.twin(h);
+  const Point& a = mesh.point(mesh.apex(h));
+  const Point& b = mesh.point(mesh.origin(h));
+  const Point& c = mesh.point(mesh.destination(h));
+  const Point& d = mesh.point(mesh.apex(g));
+  const double replaced =
+      std::min(min_angle_of(mesh, triangle_of(h)), min_angle_of(mesh, triangle_of(g)));
+  const double created = std::min(min_angle_degrees(a, b, d), min_angle_degrees(d, c, a));
+  return keeps_angle_guarantee(guarantee, replaced, created);
+}
+
+void flip_counted(Context& context, HalfEdge h) {
+  Triangulation& mesh = context.mesh;
+  const VertexId a = mesh.apex(h);
+  const VertexId b = mesh.origin(h);
+  const VertexId c = mesh.destination(h);
+  const VertexId d = mesh.apex(mesh.twin(h));
+  mesh.flip(h);
+  ++context.degree[a];
+  ++context.degree[d];
+  --context.degree[b];
+  --context.degree[c];
+}
+
+}  // namespace improve
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using improve::Context;
+
+void check_options(const ImproveOptions& options) {
+  auto fail = [](const char* name, double value, const char* rule) {
+    std::ostringstream text;
+    text << "improvement option " << name << " = " << value << ": " << rule;
+    throw Error(ErrorCode::kInvalidInput, text.str());
+  };
+  if (options.passes < 0) fail("passes", options.passes, "must not be negative");
+  if (options.max_passes_until_stable < 1) {
+    fail("max_passes_until_stable", options.max_passes_until_stable, "must be at least 1");
+  }
+  if (!std::isfinite(options.min_gain) || options.min_gain < 0.0) {
+    fail("min_gain", options.min_gain, "must be a finite number >= 0");
+  }
+  if (!(options.min_angle_degrees >= 0.0 && options.min_angle_degrees < 60.0)) {
+    fail("min_angle_degrees", options.min_angle_degrees, "must lie in [0, 60)");
+  }
+}
+
+void mark_boundary(Context& context) {
+  const Triangulation& mesh = context.mesh;
+  context.boundary.assign(mesh.vertex_count(), 0);
+  for (TriangleId t = 0; t < mesh.triangle_capacity(); ++t) {
+    if (!mesh.is_live(t)) continue;
+    for (int k = 0; k < 3; ++k) {
+      const HalfEdge h = half_edge(t, k);
+      if (mesh.twin(h) != kInvalid && !mesh.is_constrained(h)) continue;
+      context.boundary[mesh.origin(h)] = 1;
+      context.boundary[mesh.destination(h)] = 1;
+    }
+  }
+  for (VertexId v = 0; v < mesh.vertex_count(); ++v) {
+    if (mesh.vertex_flags(v) & kVertexBoundary) context.boundary[v] = 1;
+  }
+}
+
+void count_degrees(Context& context) {
+  const Triangulation& mesh = context.mesh;
+  context.degree.assign(mesh.vertex_count(), 0);
+  for (TriangleId t = 0; t < mesh.triangle_capacity(); ++t) {
+    if (!mesh.is_live(t)) continue;
+    for (int k = 0; k < 3; ++k) {
+      const HalfEdge h = half_edge(t, k);
+      const HalfEdge g = mesh.twin(h);
+      if (g != kInvalid && g < h) continue;
+      ++context.degree[mesh.origin(h)];
+      ++context.degree[mesh.destination(h)];
+    }
+  }
+}
+
+void index_segments(Context& context) {
+  // A second segment at the same end makes the node a junction, which never slides.
+  constexpr std::uint32_t kJunction = kInvalid - 1;
+  const std::size_t n = context.mesh.vertex_count();
+  context.segment_from.assign(n, kInvalid);
+  context.segment_to.assign(n, kInvalid);
+  const std::size_t edges = context.domain.edges.size();
+  for (std::uint32_t i = 0; i < context.segments.size(); ++i) {
+    const ConstraintSegment& s = context.segments[i];
+    if (context.options.slide_on_curves && s.edge >= edges) {
+      std::ostringstream text;
+      text << "segment " << s.a << "-" << s.b << " lies on edge " << s.edge
+           << ", but the domain has " << edges << " edges: it cannot slide on its curve";
+      throw Error(ErrorCode::kInvalidInput, text.str());
+    }
+    auto& from = context.segment_from[s.a];
+    from = from == kInvalid ? i : kJunction;
+    auto& to = context.segment_to[s.b];
+    to = to == kInvalid ? i : kJunction;
+  }
+  context.curves.assign(edges, std::nullopt);
+}
+
+PassReport measure(const Context& context) {
+  const Triangulation& mesh = context.mesh;
+  PassReport report;
+  report.min_alpha = 1.0;
+  report.min_angle = 60.0;
+  double sum = 0.0;
+  for (TriangleId t = 0; t < mesh.triangle_capacity(); ++t) {
+    if (!mesh.is_live(t)) continue;
+    const auto v = mesh.vertices(t);
+    const Point& a = mesh.point(v[0]);
+    const Point& b = mesh.point(v[1]);
+    const Point& c = mesh.point(v[2]);
+    const double alpha = alpha_quality(a, b, c);
+    sum += alpha;
+    report.min_alpha = std::min(report.min_alpha, alpha);
+    report.min_angle = std::min(report.min_angle, min_angle_degrees(a, b, c));
+    ++report.triangles;
+  }
+  if (report.triangles == 0) {
+    report.min_alpha = 0.0;
+    report.min_angle = 0.0;
+  } else {
+    report.mean_alpha = sum / static_cast<double>(report.triangles);
+  }
+  for (VertexId v = 0; v < mesh.vertex_count(); ++v) {
+    if (mesh.vertex_triangle(v) == kInvalid) continue;
+    ++report.vertices;
+    if (context.boundary[v]) continue;
+    const std::uint32_t d = context.degree[v];
+    ++report.degree_histogram[std::min<std::size_t>(d, report.degree_histogram.size() - 1)];
+    if (d <= 4) ++report.low_degree;
+    if (d >= 8) ++report.high_degree;
+  }
+  return report;
+}
+
+PassReport run_pass(Context& context, SmoothingMethod smoothing) {
+  const ImproveOptions& options = context.options;
+  const auto start = Clock::now();
+  std::size_t removed = 0, inserted = 0, balanced = 0, moved = 0, swapped = 0;
+  if (options.cleanup) {
+    removed = improve::remove_sparse_nodes(context);
+    inserted = improve::split_dense_nodes(context);
+    balanced = improve::balance_degrees(context);
+  }
+  if (options.smooth) moved += improve::smooth_nodes(context, smoothing);
+  if (options.swap) swapped = improve::swap_edges(context);
+  if (options.smooth && options.swap) moved += improve::smooth_nodes(context, smoothing);
+  const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  PassReport report = measure(context);
+  report.moved = moved;
+  report.swapped = swapped;
+  report.balanced = balanced;
+  report.removed_nodes = removed;
+  report.inserted_nodes = inserted;
+  report.seconds = seconds;
+  return report;
+}
+
+// Gives the deleted nodes' ids to nobody: the kept vertices keep their order and close ranks.
+void compact(Context& context, BoundaryTriangulation& boundary) {
+  if (context.removed.empty()) return;
+  Triangulation& mesh = context.mesh;
+  const std::size_t count = mesh.vertex_count();
+  std::vector<std::uint8_t> gone(count, 0);
+  for (const VertexId v : context.removed) gone[v] = 1;
+  std::vector<VertexId> new_id(count);
+  VertexId next_kept = 0;
+  auto next_gone = static_cast<VertexId>(count - context.removed.size());
+  const VertexId kept = next_gone;
+  for (VertexId v = 0; v < count; ++v) new_id[v] = gone[v] ? next_gone++ : next_kept++;
+  mesh.renumber_vertices(new_id);
+  mesh.truncate_vertices(kept);
+  for (ConstraintSegment& s : boundary.segments) {
+    s.a = new_id[s.a];
+    s.b = new_id[s.b];
+  }
+  for (DuplicatePoint& d : boundary.merged) {
+    d.vertex = new_id[d.vertex];
+    d.kept = new_id[d.kept];
+  }
+}
+
+}  // namespace
+
+ImproveStats improve_mesh(BoundaryTriangulation& boundary, const Domain& domain,
+                          const ImproveOptions& options) {
+  check_options(options);
+  const auto start = Clock::now();
+  Context context{boundary.mesh, boundary.segments, domain, options};
+  mark_boundary(context);
+  count_degrees(context);
+  index_segments(context);
+
+  ImproveStats stats;
+  stats.initial = measure(context);
+  const int limit = options.until_stable ? options.max_passes_until_stable : options.passes;
+  double previous_mean = stats.initial.mean_alpha;
+  bool closing = false;
+  for (int pass = 0; pass < limit; ++pass) {
+    const bool last = closing || pass + 1 == limit;
+    const PassReport& report = stats.passes.emplace_back(
+        run_pass(context, last ? options.final_smoothing : options.smoothing));
+    if (closing) break;
+    if (options.until_stable) {
+      const bool changed = report.moved + report.swapped + report.balanced + report.removed_nodes +
+                               report.inserted_nodes >
+                           0;
+      if (!changed || report.mean_alpha - previous_mean < options.min_gain) {
+        // Stable under the ordinary smoothing: one closing pass with the final one, if it is
+        // another method.
+        if (options.final_smoothing == options.smoothing) break;
+        closing = true;
+      }
+    }
+    previous_mean = report.mean_alpha;
+  }
+  compact(context, boundary);
+  stats.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return stats;
+}
+
+}  // namespace planemesh

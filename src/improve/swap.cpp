@@ -1,0 +1,80 @@
+// Edge swapping: by the inner-angle criterion (paper §6.2, Fig. 23-24) and to balance node
+// degrees (§6.3.2, Fig. 30-31). Constrained edges are never swapped.
+#include <cassert>
+
+#include "improve/improve_internal.hpp"
+
+namespace planemesh::improve {
+
+std::size_t swap_edges(Context& context) {
+  Triangulation& mesh = context.mesh;
+  const double guarantee = context.options.min_angle_degrees;
+  std::vector<HalfEdge> stack;
+  for (auto t = static_cast<TriangleId>(mesh.triangle_capacity()); t-- > 0;) {
+    if (!mesh.is_live(t)) continue;
+    for (int k = 3; k-- > 0;) {
+      const HalfEdge h = half_edge(t, k);
+      const HalfEdge g = mesh.twin(h);
+      if (g != kInvalid && h < g && !mesh.is_constrained(h)) stack.push_back(h);
+    }
+  }
+  // Lawson's algorithm: a swap can make the four edges around its quadrilateral fail, so they
+  // are queued again. Every swap lowers the lifted triangulation, so the loop terminates.
+  std::size_t swaps = 0;
+  while (!stack.empty()) {
+    const HalfEdge h = stack.back();
+    stack.pop_back();
+    const HalfEdge g = mesh.twin(h);
+    if (g == kInvalid || mesh.is_constrained(h)) continue;
+    const TriangleId t = triangle_of(h);
+    if (mesh.in_circumcircle(t, mesh.point(mesh.apex(g))) != Sign::kPositive) continue;
+    // The two angles opposite the edge sum to more than pi. The fourth vertex then lies in the
+    // part of the circumcircle beyond the edge, inside the angle of the apex: the quadrilateral
+    // is strictly convex, so the concave case of Fig. 24b never passes the test.
+    assert(flip_is_valid(mesh, h));
+    if (!flip_keeps_guarantee(mesh, h, guarantee)) continue;
+    const TriangleId u = triangle_of(g);
+    const int k = local_of(h);
+    const int ku = local_of(g);
+    flip_counted(context, h);
+    ++swaps;
+    // After the flip t = (a, b, d) keeps a at k and u = (d, c, a) keeps d at ku; the outer
+    // edges are those opposite a and d and those opposite the new diagonal's far ends.
+    stack.push_back(half_edge(t, k));
+    stack.push_back(half_edge(t, prev_index(k)));
+    stack.push_back(half_edge(u, ku));
+    stack.push_back(half_edge(u, prev_index(ku)));
+  }
+  return swaps;
+}
+
+std::size_t balance_degrees(Context& context) {
+  Triangulation& mesh = context.mesh;
+  const double guarantee = context.options.min_angle_degrees;
+  const auto& boundary = context.boundary;
+  const auto& degree = context.degree;
+  std::size_t swaps = 0;
+  const auto capacity = static_cast<TriangleId>(mesh.triangle_capacity());
+  for (TriangleId t = 0; t < capacity; ++t) {
+    if (!mesh.is_live(t)) continue;
+    for (int k = 0; k < 3; ++k) {
+      const HalfEdge h = half_edge(t, k);
+      const HalfEdge g = mesh.twin(h);
+      if (g == kInvalid || g < h || mesh.is_constrained(h)) continue;
+      // Fig. 31: the edge 2-4 runs from origin to destination; 1 and 3 are the apexes.
+      const VertexId n1 = mesh.apex(h);
+      const VertexId n2 = mesh.origin(h);
+      const VertexId n3 = mesh.apex(g);
+      const VertexId n4 = mesh.destination(h);
+      if (boundary[n1] || boundary[n2] || boundary[n3] || boundary[n4]) continue;
+      const auto excess = static_cast<long>(degree[n2]) + degree[n4] - degree[n1] - degree[n3];
+      if (excess <= 2) continue;
+      if (!flip_is_valid(mesh, h) || !flip_keeps_guarantee(mesh, h, guarantee)) continue;
+      flip_counted(context, h);
+      ++swaps;
+    }
+  }
+  return swaps;
+}
+
+}  // namespace planemesh::improve
