@@ -19,7 +19,8 @@ run_suite() {
 
 run_suite build "" -DCMAKE_BUILD_TYPE=Release -DPLANEMESH_BUILD_TESTS=ON -DPLANEMESH_WERROR=ON
 # The quality meshes of the five largest corpus domains (200k-800k triangles) take minutes in the
-# Python checker; the Release run checks them, the sanitizers see the others.
-run_suite build-sanitize "-E (gmsh_wing_flap|nlr7301_flap|naca0012_blunt_te|gmsh_naca12_spline|gmsh_machine)_angle30" \
+# Python checker, and the criterion matrix on two domains is long; the Release run checks them,
+# the sanitizers see the rest (the unit tests run every criterion under them).
+run_suite build-sanitize "-E ((gmsh_wing_flap|nlr7301_flap|naca0012_blunt_te|gmsh_naca12_spline|gmsh_machine)_angle30|_criterion_)" \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPLANEMESH_BUILD_TESTS=ON -DPLANEMESH_SANITIZE=ON \
   -DPLANEMESH_WERROR=ON

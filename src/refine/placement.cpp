@@ -43,7 +43,8 @@ PlacedNode place_node(Placement placement, const std::array<Point, 3>& corner,
       const Point& a = corner[(k + 1) % 3];
       const Point& b = corner[(k + 2) % 3];
       return {{0.5 * (a.x + b.x), 0.5 * (a.y + b.y)},
-              0.5 * (weight[(k + 1) % 3] + weight[(k + 2) % 3])};
+              0.5 * (weight[(k + 1) % 3] + weight[(k + 2) % 3]),
+              k};
     }
     case Placement::kCentroid: {
       const double total = weight[0] + weight[1] + weight[2];

@@ -11,6 +11,7 @@ namespace planemesh {
 struct PlacedNode {
   Point position;
   double weight;
+  int edge = -1;  // midpoint placement: the local index of the edge it halves
 };
 
 // The triangle's corners and their weights, counter-clockwise. `offcentre_angle_degrees` is the

@@ -373,12 +373,16 @@ class Refiner {
       cancel(t);
       return;
     }
+    if (node.edge >= 0 && mesh_.is_constrained(t, node.edge)) {
+      // The midpoint of a boundary edge splits it (its rounding could put it a hair inside t).
+      if (!(splitting_allowed() && queue_segment(half_edge(t, node.edge)))) cancel(t);
+      return;
+    }
     const WalkOutcome walk = walk_within_face(mesh_, t, node.position, steps_);
     if (walk.location.kind == LocationKind::kOutside) {
       // Behind a constraint (or exactly on one). Ruppert: such a segment is encroached, split
       // it; the paper's circumcentre rule cancels instead.
-      const bool split = walk.blocking != kInvalid && splitting_allowed() &&
-                         (guaranteed_ || placement_ == Placement::kMidpoint);
+      const bool split = walk.blocking != kInvalid && splitting_allowed() && guaranteed_;
       if (split && queue_segment(walk.blocking)) return;
       cancel(t);
       return;

@@ -5,6 +5,7 @@
 // crossing segments must be refused with the validation error.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "support/test_support.hpp"
@@ -32,6 +33,21 @@ std::vector<CorpusCase> corpus_cases() {
     cases.push_back({f, "split", "--refine none --recovery split", ""});
     cases.push_back({f, "swap", "--refine none --recovery swap", ""});
     cases.push_back({f, "angle30", "--min-angle 30", "--min-angle 30"});
+  }
+  // The paper's loop with every criterion and placement, on two domains with holes, free edges
+  // and dangling segments.
+  for (const std::string f : {"face", "double_hex"}) {
+    if (std::find(files.begin(), files.end(), f) == files.end()) continue;
+    for (const char* criterion :
+         {"weighted", "alpha", "radius-ratio", "inradius-semiperimeter", "incircle-area",
+          "semiperimeter-product", "inradius-longest-edge", "size"}) {
+      for (const char* placement : {"midpoint", "centroid", "circumcentre", "offcentre"}) {
+        std::string name = std::string("criterion_") + criterion + "_" + placement;
+        std::replace(name.begin(), name.end(), '-', '_');
+        cases.push_back(
+            {f, name, std::string("--criterion ") + criterion + " --placement " + placement, ""});
+      }
+    }
   }
   return cases;
 }
