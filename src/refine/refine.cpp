@@ -265,9 +265,8 @@ class Refiner {
     if (length_weights_) {
       // The weighted criterion's threshold 2 (§5.2.1) as an area bound: S <= G^2 / 2.
       const auto v = mesh_.vertices(t);
-      const double g2 =
-          std::pow(mesh_.weight(v[0]) * mesh_.weight(v[1]) * mesh_.weight(v[2]), 2.0 / 3.0);
-      bound = std::min(bound, 0.5 * g2);
+      const double g = cube_root_weight(v[0]) * cube_root_weight(v[1]) * cube_root_weight(v[2]);
+      bound = std::min(bound, 0.5 * g * g);
     }
     if (std::isfinite(bound) && area > 0.0) key = bound / area;
     if (min_ratio_ > 0.0 && area > 0.0) {
@@ -286,6 +285,13 @@ class Refiner {
       }
     }
     return {key, Exemption::kNone};
+  }
+
+  // Weights never change once a vertex exists, and every assessment needs their cube roots.
+  [[nodiscard]] double cube_root_weight(VertexId v) const {
+    if (v >= cube_roots_.size()) cube_roots_.resize(mesh_.vertex_count() * 3 / 2 + 64, -1.0);
+    if (cube_roots_[v] < 0.0) cube_roots_[v] = std::cbrt(mesh_.weight(v));
+    return cube_roots_[v];
   }
 
   // The smallest angle of t is at vertex k (opposite the shortest edge). It cannot be mended
@@ -697,6 +703,7 @@ class Refiner {
   double min_area_ = 0.0;
   SpacingGrid grid_;
   std::vector<double> region_bound_;
+  mutable std::vector<double> cube_roots_;  // per vertex, -1 until computed
 
   TriangleHeap heap_;  // criterion mode: the paper's worst-first order
   BadTriangles work_;  // guaranteed mode
