@@ -15,4 +15,10 @@ extern const char* const kTriangulateHelp;
 int run_mesh(Arguments& args);
 extern const char* const kMeshHelp;
 
+int run_stats(Arguments& args);
+extern const char* const kStatsHelp;
+
+int run_convert(Arguments& args);
+extern const char* const kConvertHelp;
+
 }  // namespace planemesh::cli

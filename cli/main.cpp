@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "outputs.hpp"
 #include "planemesh/error.hpp"
 #include "report.hpp"
 
@@ -22,6 +23,8 @@ constexpr const char* kUsage =
     "commands:\n"
     "  mesh DOMAIN -o OUT          mesh a domain (.json, .poly, .geo)\n"
     "  triangulate POINTS -o OUT   Delaunay triangulation of a point set\n"
+    "  stats MESH                  quality report of a mesh (.msh, .node/.ele)\n"
+    "  convert IN OUT              write a mesh in another format (.msh, .vtu, .node/.ele, ...)\n"
     "\n"
     "Run 'planemesh COMMAND --help' for the options of a command.\n"
     "Exit codes: 0 success, 1 input cannot be meshed, 2 command-line mistake, 3 output not\n"
@@ -54,20 +57,27 @@ int main(int argc, char** argv) {
   const std::string command = args[0];
   args.erase(args.begin());
   try {
+    struct Command {
+      const char* name;
+      int (*run)(cli::Arguments&);
+      const char* help;
+      bool writes_meshes;
+    };
+    static const Command kCommands[] = {
+        {"mesh", cli::run_mesh, cli::kMeshHelp, true},
+        {"triangulate", cli::run_triangulate, cli::kTriangulateHelp, true},
+        {"stats", cli::run_stats, cli::kStatsHelp, false},
+        {"convert", cli::run_convert, cli::kConvertHelp, true},
+    };
     cli::Arguments arguments(args);
-    if (command == "mesh") {
+    for (const Command& c : kCommands) {
+      if (command != c.name) continue;
       if (arguments.flag("--help") || arguments.flag("-h")) {
-        std::fputs(cli::kMeshHelp, stdout);
+        std::fputs(c.help, stdout);
         return 0;
       }
-      return cli::run_mesh(arguments);
-    }
-    if (command == "triangulate") {
-      if (arguments.flag("--help") || arguments.flag("-h")) {
-        std::fputs(cli::kTriangulateHelp, stdout);
-        return 0;
-      }
-      return cli::run_triangulate(arguments);
+      if (c.writes_meshes) cli::take_output_options(arguments);
+      return c.run(arguments);
     }
     throw cli::UsageError("unknown command '" + command + "'");
   } catch (const cli::UsageError& e) {

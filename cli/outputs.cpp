@@ -2,13 +2,18 @@
 
 #include <filesystem>
 
-#include "arguments.hpp"
+#include "planemesh/io/stats_json.hpp"
 #include "planemesh/io/svg_format.hpp"
 #include "planemesh/io/triangle_format.hpp"
+#include "planemesh/io/vtk_format.hpp"
 
 namespace planemesh::cli {
 
 namespace {
+
+// The writer settings of the run, kept here rather than passed along so that every command's
+// queue_outputs call applies them.
+io::GmshOptions msh_options;
 
 bool is_triangle_pair(const std::filesystem::path& ext) {
   return ext == ".node" || ext == ".ele";
@@ -16,13 +21,23 @@ bool is_triangle_pair(const std::filesystem::path& ext) {
 
 }  // namespace
 
+void take_output_options(Arguments& args) {
+  if (auto v = args.value({"--msh-version"})) {
+    msh_options.version = choice("--msh-version", *v, {"4.1", "2.2"}) == "2.2"
+                              ? io::GmshVersion::k22
+                              : io::GmshVersion::k41;
+  }
+  msh_options.binary = args.flag("--msh-binary");
+}
+
 void check_output_names(const std::vector<std::string>& outputs) {
   if (outputs.empty()) throw UsageError("no output file: give one with -o FILE");
   for (const auto& o : outputs) {
     const auto ext = std::filesystem::path(o).extension();
-    if (!is_triangle_pair(ext) && ext != ".svg" && ext != ".poly") {
+    if (!is_triangle_pair(ext) && ext != ".svg" && ext != ".poly" && ext != ".msh" &&
+        ext != ".vtu" && ext != ".json") {
       throw UsageError("cannot write '" + o + "': no writer for '" + ext.string() +
-                       "' (supported: .node, .ele, .poly, .svg)");
+                       "' (supported: .node, .ele, .poly, .svg, .msh, .vtu, .json)");
     }
   }
 }
@@ -31,16 +46,35 @@ void queue_outputs(io::OutputFiles& files, const std::vector<std::string>& outpu
                    const Mesh& mesh, int first_index) {
   for (const auto& o : outputs) {
     const std::filesystem::path path(o);
-    if (is_triangle_pair(path.extension())) {
+    const auto ext = path.extension();
+    if (is_triangle_pair(ext)) {
       auto base = path;
       files.add(base.replace_extension(".node"), io::format_node(mesh, first_index));
       files.add(base.replace_extension(".ele"), io::format_ele(mesh, first_index));
-    } else if (path.extension() == ".poly") {
+    } else if (ext == ".poly") {
       files.add(path, io::format_poly(mesh, first_index));
+    } else if (ext == ".msh") {
+      files.add(path, io::format_gmsh(mesh, msh_options));
+    } else if (ext == ".vtu") {
+      files.add(path, io::format_vtu(mesh));
+    } else if (ext == ".json") {
+      files.add(path, io::format_stats_json(mesh));
     } else {
       files.add(path, io::format_svg(mesh));
     }
   }
+}
+
+Mesh read_mesh_file(const std::string& name) {
+  const std::filesystem::path path(name);
+  const auto ext = path.extension();
+  if (ext == ".msh") return io::read_gmsh(path);
+  if (is_triangle_pair(ext) ||
+      (std::filesystem::exists(name + ".node") && std::filesystem::exists(name + ".ele"))) {
+    return io::read_triangle_mesh(path);
+  }
+  throw UsageError("cannot read '" + name +
+                   "' as a mesh: give a Gmsh .msh file or a Triangle .node/.ele pair");
 }
 
 }  // namespace planemesh::cli

@@ -33,3 +33,11 @@ if(TARGET test_predicates)
   target_link_libraries(test_predicates PRIVATE ${GMPXX_LIBRARY} ${GMP_LIBRARY})
   target_include_directories(test_predicates PRIVATE ${GMP_INCLUDE_DIR})
 endif()
+
+# The statistics tests read the JSON reports back.
+find_package(nlohmann_json 3 REQUIRED)
+foreach(target IN ITEMS test_stats_json test_cli_formats)
+  if(TARGET ${target})
+    target_link_libraries(${target} PRIVATE nlohmann_json::nlohmann_json)
+  endif()
+endforeach()

@@ -24,6 +24,7 @@
 #include <utility>
 
 #include "io/atomic_file.hpp"
+#include "io/mesh_neighbors.hpp"
 #include "io/text_scanner.hpp"
 #include "planemesh/error.hpp"
 
@@ -298,89 +299,14 @@ bool is_integral_int(double value) {
   return value == std::trunc(value) && value >= double{INT_MIN} && value <= double{INT_MAX};
 }
 
-// ---------------------------------------------------------------------------------------------
-// Neighbours
-
 using Neighbors = std::vector<std::array<TriangleId, 3>>;
 
-// Pairs the triangles across their shared edges. Each edge is filed under its smaller vertex
-// (a counting sort, so the work is linear in the triangle count), and the edges filed under one
-// vertex are sorted by their other vertex so that equal edges sit side by side.
-Neighbors compute_neighbors(const std::vector<std::array<VertexId, 3>>& triangles,
-                            std::size_t vertex_count, const std::string& source, int first_index) {
-  struct Entry {
-    VertexId other;
-    TriangleId triangle;
+// Messages of compute_neighbors that number vertices and triangles from `first_index`.
+detail::MeshItemNames numbered_from(std::string source, int first_index) {
+  const auto name = [first_index](std::uint32_t id) {
+    return std::to_string(std::int64_t{id} + first_index);
   };
-  const auto edge_of = [&](std::size_t t, int k) {
-    return std::pair{triangles[t][(k + 1) % 3], triangles[t][(k + 2) % 3]};
-  };
-  std::vector<std::size_t> start(vertex_count + 1, 0);
-  for (std::size_t t = 0; t < triangles.size(); ++t) {
-    for (int k = 0; k < 3; ++k) {
-      const auto [a, b] = edge_of(t, k);
-      ++start[std::min(a, b) + 1];
-    }
-  }
-  for (std::size_t v = 0; v < vertex_count; ++v) start[v + 1] += start[v];
-  std::vector<Entry> entries(start[vertex_count]);
-  {
-    std::vector<std::size_t> fill(start.begin(), start.end() - 1);
-    for (std::size_t t = 0; t < triangles.size(); ++t) {
-      for (int k = 0; k < 3; ++k) {
-        const auto [a, b] = edge_of(t, k);
-        entries[fill[std::min(a, b)]++] = {std::max(a, b), static_cast<TriangleId>(t)};
-      }
-    }
-  }
-  // The local index k of the edge {low, high} in triangle t.
-  const auto local_edge = [&](TriangleId t, VertexId low, VertexId high) {
-    for (int k = 0; k < 3; ++k) {
-      const auto [a, b] = edge_of(t, k);
-      if (std::min(a, b) == low && std::max(a, b) == high) return k;
-    }
-    return 0;
-  };
-  const auto name = [&](std::uint64_t id) { return std::to_string(id + first_index); };
-
-  Neighbors neighbors(triangles.size(), {kInvalid, kInvalid, kInvalid});
-  for (std::size_t v = 0; v < vertex_count; ++v) {
-    const auto low = static_cast<VertexId>(v);
-    Entry* begin = entries.data() + start[v];
-    Entry* end = entries.data() + start[v + 1];
-    // Ties broken by triangle, so that messages list the triangles in file order.
-    std::sort(begin, end, [](const Entry& p, const Entry& q) {
-      return p.other != q.other ? p.other < q.other : p.triangle < q.triangle;
-    });
-    for (Entry* run = begin; run != end;) {
-      Entry* run_end = run + 1;
-      while (run_end != end && run_end->other == run->other) ++run_end;
-      const VertexId high = run->other;
-      if (run_end - run > 2) {
-        throw Error(ErrorCode::kInvalidInput,
-                    source + ": the edge between vertices " + name(low) + " and " + name(high) +
-                        " is shared by more than two triangles (" + name(run[0].triangle) + ", " +
-                        name(run[1].triangle) + ", " + name(run[2].triangle) + ")");
-      }
-      if (run_end - run == 2) {
-        const TriangleId t0 = run[0].triangle;
-        const TriangleId t1 = run[1].triangle;
-        const int k0 = local_edge(t0, low, high);
-        const int k1 = local_edge(t1, low, high);
-        if (edge_of(t0, k0).first == edge_of(t1, k1).first) {
-          throw Error(ErrorCode::kInvalidInput,
-                      source + ": triangles " + name(t0) + " and " + name(t1) +
-                          " run along the edge between vertices " + name(low) + " and " +
-                          name(high) +
-                          " in the same direction: they overlap, or one is not counter-clockwise");
-        }
-        neighbors[t0][static_cast<std::size_t>(k0)] = t1;
-        neighbors[t1][static_cast<std::size_t>(k1)] = t0;
-      }
-      run = run_end;
-    }
-  }
-  return neighbors;
+  return {std::move(source), name, name};
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -656,7 +582,8 @@ void check_segments(const Mesh& mesh) {
 // The mesh's neighbours, computed when the mesh carries none.
 Neighbors neighbors_of(const Mesh& mesh) {
   if (mesh.neighbors.empty() && !mesh.triangles.empty()) {
-    return compute_neighbors(mesh.triangles, mesh.points.size(), "cannot write the mesh", 0);
+    return detail::compute_neighbors(mesh.triangles, mesh.points.size(),
+                                     numbered_from("cannot write the mesh", 0));
   }
   if (mesh.neighbors.size() != mesh.triangles.size()) {
     fail_mesh(std::to_string(mesh.neighbors.size()) + " neighbour triples for " +
@@ -1082,8 +1009,8 @@ Mesh read_triangle_mesh(const std::filesystem::path& path) {
     }
   }
 
-  mesh.neighbors =
-      compute_neighbors(ele.triangles, nodes.points.size(), source_of(ele_path), ele.first_index);
+  mesh.neighbors = detail::compute_neighbors(ele.triangles, nodes.points.size(),
+                                             numbered_from(source_of(ele_path), ele.first_index));
   if (ele.attribute_count > 0) {
     const auto stride = static_cast<std::size_t>(ele.attribute_count);
     bool integral = true;
