@@ -253,7 +253,7 @@ int run_mesh(Arguments& args) {
               std::to_string(numbering.before.profile) + " -> " +
               std::to_string(numbering.after.profile));
   io::OutputFiles files;
-  queue_outputs(files, outputs, result.mesh, input.first_index);
+  queue_outputs(files, outputs, result, input.first_index);
   files.commit();
   const double total =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

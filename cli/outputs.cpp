@@ -42,8 +42,11 @@ void check_output_names(const std::vector<std::string>& outputs) {
   }
 }
 
-void queue_outputs(io::OutputFiles& files, const std::vector<std::string>& outputs,
-                   const Mesh& mesh, int first_index) {
+namespace {
+
+// `result`, when there is one, gives the statistics report its stage times and refinement.
+void queue(io::OutputFiles& files, const std::vector<std::string>& outputs, const Mesh& mesh,
+           const MeshResult* result, int first_index) {
   for (const auto& o : outputs) {
     const std::filesystem::path path(o);
     const auto ext = path.extension();
@@ -58,11 +61,23 @@ void queue_outputs(io::OutputFiles& files, const std::vector<std::string>& outpu
     } else if (ext == ".vtu") {
       files.add(path, io::format_vtu(mesh));
     } else if (ext == ".json") {
-      files.add(path, io::format_stats_json(mesh));
+      files.add(path, result ? io::format_stats_json(*result) : io::format_stats_json(mesh));
     } else {
       files.add(path, io::format_svg(mesh));
     }
   }
+}
+
+}  // namespace
+
+void queue_outputs(io::OutputFiles& files, const std::vector<std::string>& outputs,
+                   const Mesh& mesh, int first_index) {
+  queue(files, outputs, mesh, nullptr, first_index);
+}
+
+void queue_outputs(io::OutputFiles& files, const std::vector<std::string>& outputs,
+                   const MeshResult& result, int first_index) {
+  queue(files, outputs, result.mesh, &result, first_index);
 }
 
 Mesh read_mesh_file(const std::string& name) {

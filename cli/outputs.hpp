@@ -8,6 +8,7 @@
 #include "planemesh/io/gmsh_format.hpp"
 #include "planemesh/io/output_files.hpp"
 #include "planemesh/mesh.hpp"
+#include "planemesh/pipeline.hpp"
 
 namespace planemesh::cli {
 
@@ -25,6 +26,9 @@ void check_output_names(const std::vector<std::string>& outputs);
 // NAME.msh a Gmsh mesh, NAME.vtu a VTK grid with quality fields, NAME.json the statistics.
 void queue_outputs(io::OutputFiles& files, const std::vector<std::string>& outputs,
                    const Mesh& mesh, int first_index);
+// The same for a generated mesh: NAME.json also reports the time per stage and the refinement.
+void queue_outputs(io::OutputFiles& files, const std::vector<std::string>& outputs,
+                   const MeshResult& result, int first_index);
 
 // Reads a mesh: a Gmsh .msh file, or a Triangle .node/.ele pair named by either file or by
 // their common NAME (as in "box.1"). Any other name is a UsageError.

@@ -92,6 +92,17 @@ TEST(CliMesh, BadRefinementOptionsAreUsageErrorsWithoutOutput) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(CliMesh, StatisticsReportHasStagesAndRefinement) {
+  const auto dir = testing::scratch_dir("cli-mesh-json");
+  const auto run =
+      testing::run_command(mesh_command("fig1_complex_domain.json", dir / "s.json", "--quiet"));
+  ASSERT_EQ(run.status, 0) << run.err;
+  const std::string report = read_file(dir / "s.json");
+  for (const char* key : {"\"stages\"", "\"refinement\"", "\"renumbering\"", "\"alpha\""})
+    EXPECT_NE(report.find(key), std::string::npos) << key << " in " << report;
+  std::filesystem::remove_all(dir);
+}
+
 TEST(CliMesh, NodeLimitWarns) {
   const auto dir = testing::scratch_dir("cli-mesh-limit");
   const auto run = testing::run_command(
