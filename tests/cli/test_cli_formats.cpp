@@ -150,6 +150,11 @@ TEST_F(CliFormats, StatsGivesTheSameNumbersForEveryFileOfAMesh) {
   for (Json* json : {&from_ele, &from_msh}) json->erase("regions");
   EXPECT_EQ(from_ele, from_msh);
   Json written = Json::parse(read_file(path("m.json")));
+  // planemesh mesh adds what only the run knows: its stages, refinement and renumbering.
+  for (const char* key : {"stages", "refinement", "renumbering"}) {
+    EXPECT_TRUE(written.contains(key)) << key;
+    written.erase(key);
+  }
   written.erase("regions");
   EXPECT_EQ(from_msh, written) << "-o FILE.json and planemesh stats --json agree";
 
