@@ -28,6 +28,10 @@ std::string point_text(const Point& p) {
   return text.str();
 }
 
+bool is_finite(const Point& p) {
+  return std::isfinite(p.x) && std::isfinite(p.y);
+}
+
 void merge_coincident_vertices(RepairResult& r) {
   // The repaired domain keeps the first vertex at each position; ids are compacted in order.
   std::unordered_map<std::pair<double, double>, VertexId, CoordinateHash> first_at;
@@ -41,7 +45,7 @@ void merge_coincident_vertices(RepairResult& r) {
     const Point& p = input[v].position;
     const auto new_id = static_cast<VertexId>(r.domain.vertices.size());
     const auto [it, inserted] = first_at.try_emplace({p.x + 0.0, p.y + 0.0}, new_id);
-    if (inserted || !std::isfinite(p.x) || !std::isfinite(p.y)) {
+    if (inserted || !is_finite(p)) {
       r.vertex_of[v] = new_id;
       r.domain.vertices.push_back(input[v]);
       input_of.push_back(v);
@@ -102,7 +106,7 @@ class VertexGrid {
   explicit VertexGrid(const Domain& domain) : domain_(domain) {
     bool any = false;
     for (const auto& v : domain.vertices) {
-      if (!std::isfinite(v.position.x) || !std::isfinite(v.position.y)) continue;
+      if (!is_finite(v.position)) continue;
       if (!any) box_ = {v.position, v.position};
       any = true;
       box_.min = {std::min(box_.min.x, v.position.x), std::min(box_.min.y, v.position.y)};
@@ -113,7 +117,7 @@ class VertexGrid {
     cells_.resize(static_cast<std::size_t>(side_) * side_);
     for (VertexId v = 0; v < domain.vertices.size(); ++v) {
       const Point& p = domain.vertices[v].position;
-      if (!std::isfinite(p.x) || !std::isfinite(p.y)) continue;
+      if (!is_finite(p)) continue;
       cells_[cell_index(column(p.x), row(p.y))].push_back(v);
     }
   }
@@ -132,11 +136,14 @@ class VertexGrid {
   }
 
  private:
-  int column(double x) const { return bucket(x, box_.min.x, box_.width()); }
-  int row(double y) const { return bucket(y, box_.min.y, box_.height()); }
-  int bucket(double value, double low, double extent) const {
-    if (!(extent > 0)) return 0;
-    const double f = (value - low) / extent * side_;
+  int column(double x) const { return bucket(x, box_.min.x, box_.max.x); }
+  int row(double y) const { return bucket(y, box_.min.y, box_.max.y); }
+  // Halved before subtracting: a box across most of the double range has an infinite width,
+  // and infinity over infinity is no cell.
+  int bucket(double value, double low, double high) const {
+    const double half_extent = 0.5 * high - 0.5 * low;
+    if (!(half_extent > 0)) return 0;
+    const double f = (0.5 * value - 0.5 * low) / half_extent * side_;
     return static_cast<int>(std::clamp(f, 0.0, static_cast<double>(side_ - 1)));
   }
   std::size_t cell_index(int c, int r) const { return static_cast<std::size_t>(r) * side_ + c; }
@@ -147,9 +154,11 @@ class VertexGrid {
   std::vector<std::vector<VertexId>> cells_;
 };
 
-// Position of p along a -> b, for ordering the vertices found on one edge.
-double along(const Point& a, const Point& b, const Point& p) {
-  return (p.x - a.x) * (b.x - a.x) + (p.y - a.y) * (b.y - a.y);
+// Orders points of the line a -> b from a towards b by the coordinate in which a and b differ,
+// which changes monotonically along the line; a dot product could overflow to a tie.
+bool nearer_a(const Point& a, const Point& b, const Point& p, const Point& q) {
+  if (a.x != b.x) return a.x < b.x ? p.x < q.x : p.x > q.x;
+  return a.y < b.y ? p.y < q.y : p.y > q.y;
 }
 
 void split_edges_at_vertices_on_them(RepairResult& r) {
@@ -161,8 +170,12 @@ void split_edges_at_vertices_on_them(RepairResult& r) {
     const DomainEdge& edge = domain.edges[e];
     std::vector<VertexId> inside;
     const auto count = domain.vertices.size();
+    // An edge with a non-finite end has no line to test against (the predicates need finite
+    // coordinates, the grid a finite box); validate() reports its vertex.
     if (std::holds_alternative<StraightShape>(edge.shape) && edge.first < count &&
-        edge.second < count && edge.first != edge.second) {
+        edge.second < count && edge.first != edge.second &&
+        is_finite(domain.vertices[edge.first].position) &&
+        is_finite(domain.vertices[edge.second].position)) {
       const Point& a = domain.vertices[edge.first].position;
       const Point& b = domain.vertices[edge.second].position;
       grid.visit_box(a, b, [&](VertexId v) {
@@ -182,7 +195,7 @@ void split_edges_at_vertices_on_them(RepairResult& r) {
     const Point& a = domain.vertices[edge.first].position;
     const Point& b = domain.vertices[edge.second].position;
     std::sort(inside.begin(), inside.end(), [&](VertexId u, VertexId v) {
-      return along(a, b, domain.vertices[u].position) < along(a, b, domain.vertices[v].position);
+      return nearer_a(a, b, domain.vertices[u].position, domain.vertices[v].position);
     });
     VertexId from = edge.first;
     for (const VertexId v : inside) {
