@@ -45,8 +45,10 @@ using planemesh::VertexId;
 constexpr std::size_t kMaxVertices = 12;
 constexpr std::size_t kMaxExtraEdges = 6;
 constexpr std::size_t kMaxRegions = 3;
-// Keeps every input in the milliseconds: discretize refuses more nodes before allocating them.
+// Keeps every input in the milliseconds: discretize refuses more nodes before allocating them,
+// and the refinement stops at its limit (a sliver of a domain can ask for any number).
 constexpr std::size_t kMaxNodes = 400;
+constexpr std::size_t kMaxInnerNodes = 1000;
 
 [[noreturn]] void fail(const char* what) {
   std::fprintf(stderr, "invalid mesh: %s\n", what);
@@ -160,6 +162,7 @@ Domain decode_domain(FuzzedDataProvider& in) {
 planemesh::MeshOptions decode_options(FuzzedDataProvider& in, const Domain& domain) {
   planemesh::MeshOptions options;
   options.discretize.max_nodes = kMaxNodes;
+  options.refine.max_inner_nodes = kMaxInnerNodes;
   switch (in.ConsumeIntegralInRange(0, 2)) {
     case 0:
       options.discretize.boundary_nodes = in.ConsumeIntegralInRange<std::size_t>(0, 40);

@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Installs the Debian packages planemesh builds and tests with, only those that are missing.
 set -euo pipefail
+# libclang-rt-dev ships FuzzedDataProvider.h, which the gcc replays of the fuzz targets include.
 # python3-meshio lets the tests load the .msh and .vtu files with an independent reader; gmsh
 # would check them too, but pulls in OpenCASCADE and a GUI stack, so its tests skip without it.
-packages=(cmake ninja-build g++ libgtest-dev libgmp-dev nlohmann-json3-dev python3 python3-meshio)
+packages=(cmake ninja-build g++ libgtest-dev libgmp-dev nlohmann-json3-dev python3
+  libclang-rt-dev python3-meshio)
 missing=()
 for package in "${packages[@]}"; do
   dpkg -s "$package" >/dev/null 2>&1 || missing+=("$package")

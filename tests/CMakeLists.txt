@@ -41,3 +41,42 @@ foreach(target IN ITEMS test_stats_json test_cli_formats)
     target_link_libraries(${target} PRIVATE nlohmann_json::nlohmann_json)
   endif()
 endforeach()
+
+# Every fuzz target also builds with the suite's compiler, without libFuzzer, into a replay of its
+# seed corpus and regression inputs (fuzz/replay_main.cpp), so that a fixed finding stays fixed
+# in the Release and sanitizer builds. The pipeline target reads its input through
+# FuzzedDataProvider.h, a header-only part of clang's runtime (Debian: libclang-rt-dev). For gcc
+# the header alone is copied out of clang's resource directory: that directory also holds clang's
+# own <stddef.h> and intrinsics headers, which must not shadow gcc's.
+include(CheckIncludeFileCXX)
+check_include_file_cxx(fuzzer/FuzzedDataProvider.h planemesh_compiler_has_fuzzed_data_provider)
+set(planemesh_fuzzed_data_provider_dir "")
+if(NOT planemesh_compiler_has_fuzzed_data_provider)
+  file(GLOB planemesh_clang_resource_includes "/usr/lib/llvm-*/lib/clang/*/include")
+  find_file(PLANEMESH_FUZZED_DATA_PROVIDER fuzzer/FuzzedDataProvider.h
+            HINTS ${planemesh_clang_resource_includes})
+  if(PLANEMESH_FUZZED_DATA_PROVIDER)
+    set(planemesh_fuzzed_data_provider_dir ${CMAKE_CURRENT_BINARY_DIR}/fuzzed_data_provider)
+    configure_file(${PLANEMESH_FUZZED_DATA_PROVIDER}
+                   ${planemesh_fuzzed_data_provider_dir}/fuzzer/FuzzedDataProvider.h COPYONLY)
+  endif()
+endif()
+set(planemesh_fuzz_dir ${PROJECT_SOURCE_DIR}/fuzz)
+foreach(target IN ITEMS node poly ele_edge domain_json geo pipeline)
+  set(name fuzz_replay_${target})
+  if(target STREQUAL "pipeline" AND NOT planemesh_compiler_has_fuzzed_data_provider
+     AND NOT planemesh_fuzzed_data_provider_dir)
+    add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -E echo
+             "skipped: fuzzer/FuzzedDataProvider.h not found (Debian: libclang-rt-dev)")
+    set_tests_properties(${name} PROPERTIES SKIP_REGULAR_EXPRESSION "^skipped:")
+    continue()
+  endif()
+  add_executable(${name} ${planemesh_fuzz_dir}/replay_main.cpp
+                         ${planemesh_fuzz_dir}/fuzz_${target}.cpp)
+  target_link_libraries(${name} PRIVATE planemesh planemesh_flags)
+  if(target STREQUAL "pipeline" AND planemesh_fuzzed_data_provider_dir)
+    target_include_directories(${name} SYSTEM PRIVATE ${planemesh_fuzzed_data_provider_dir})
+  endif()
+  add_test(NAME ${name} COMMAND ${name} ${planemesh_fuzz_dir} ${target})
+  set_tests_properties(${name} PROPERTIES TIMEOUT 120)
+endforeach()

@@ -62,7 +62,21 @@
 // are served first: the nodes they need are part of the N and the rest is distributed as
 // above. If they alone need more than N nodes, N wins -- the output still has exactly N new
 // nodes -- the minimums are ignored, the plain distribution is used, and a warning names the
-// numbers (so N = 0 always returns just the vertices, with the domain's edges as segments).
+// numbers (so N = 0 returns just the vertices, with the domain's edges as segments, unless
+// the faces forbid it, below).
+//
+// Minimum for the faces. The later stages see the chords of the sub-edges, not the curves, so
+// the chords must bound the same faces as the curves: no chord may cut across another edge,
+// pass on the other side of a node than its curve, or lie on another chord (an arc and a
+// straight edge between the same two vertices need a node on the arc). It is enough that the
+// cap of every curved sub-edge -- the region between its curve and its chord -- holds no other
+// node and meets no other chord away from its own ends, for then each curve moves onto its
+// chords without touching anything else. After placing the nodes, every cap is tested through
+// the convex hull of its curve's control points (exact orientation tests); an edge with a cap
+// that is not clear gets twice its sub-edges and the nodes are placed again, until all caps
+// are clear. This minimum is served in every mode and overrides N: in the count mode the N
+// nodes are redistributed to meet it, and when it alone needs more than N it is an error. A
+// note names the edges it raised.
 //
 // Placement within an edge (Fig. 4): with n new nodes there are n + 1 sub-edges whose lengths
 // have the constant ratio q = (w0 / w1)^(1/n) from one to the next (w0 at the edge's first
@@ -84,12 +98,12 @@
 //
 // Errors: Error(kInvalidInput) for a bad option (both modes, a size or deviation bound that is
 // not a positive finite number, a turning angle outside [0, 180], max_nodes above 4294967294,
-// a max_chord_deviation below 1e-10 of a curved edge's length, finer than the curve evaluation),
-// a vertex weight that is not positive and finite, a subdivision that does not belong to the
-// domain, or nodes requested for a domain without a discretised edge; Error(kLimitReached)
-// before anything big is allocated when the total node count would exceed max_nodes;
-// Error(kDegenerate) when an edge cannot hold its nodes at distinct double positions (an
-// extreme weight ratio or count on a tiny edge).
+// a max_chord_deviation below 1e-10 of a curved edge's length, finer than the curve evaluation,
+// a count below what the faces need), a vertex weight that is not positive and finite, a
+// subdivision that does not belong to the domain, or nodes requested for a domain without a
+// discretised edge; Error(kLimitReached) before anything big is allocated when the total node count
+// would exceed max_nodes; Error(kDegenerate) when an edge cannot hold its nodes at distinct double
+// positions (an extreme weight ratio or count on a tiny edge).
 #pragma once
 
 #include <cstddef>

@@ -1,8 +1,9 @@
 // The boundary discretisation stage: checks the options, surveys the edges that bound a filled
 // face (length, weighted length, turning, the minimum sub-edge count of the turning and chord
 // bounds, a geometric tie key), decides each edge's sub-edge count by the requested mode, and
-// then places the nodes edge by edge (grading.cpp) into the flat node and segment arrays. Every
-// count is checked against the node limit before the arrays are allocated.
+// then places the nodes edge by edge (grading.cpp) into the flat node and segment arrays, again
+// with more sub-edges on the curved edges whose chords would not keep the faces (faithful.cpp).
+// Every count is checked against the node limit before the arrays are allocated.
 #include "planemesh/discretize.hpp"
 
 #include <algorithm>
@@ -12,6 +13,7 @@
 #include <string>
 
 #include "discretize/allocation.hpp"
+#include "discretize/faithful.hpp"
 #include "discretize/grading.hpp"
 #include "domain/format.hpp"
 #include "domain/report.hpp"
@@ -37,6 +39,9 @@ struct EdgeSurvey {
   double turning = 0.0;
   std::uint64_t minimum = 1;  // sub-edges
   detail::TieKey key;
+  // Sub-edges the chords need to keep the faces (faithful.hpp); unlike `minimum`, no request
+  // overrides it.
+  std::uint64_t faces_minimum = 1;
 };
 
 void check_options(const DiscretizeOptions& options) {
@@ -142,14 +147,15 @@ std::vector<EdgeSurvey> survey_edges(const Domain& domain, const Subdivision& su
     const double turning = detail::total_turning(geometry, domain.edges[e].shape);
     const Curve& c = geometry.curve;
     const detail::TieKey key = detail::tie_key(c.start(), c.end(), c.point(0.5));
-    EdgeSurvey s{e, std::move(geometry), weighted_length, turning, 1, key};
+    EdgeSurvey s{e, std::move(geometry), weighted_length, turning, 1, key, 1};
     s.minimum = edge_minimum(domain, s, options, room);
     surveys.push_back(std::move(s));
   }
   return surveys;
 }
 
-// Count mode: the minimums first when they fit in the request, the plain distribution otherwise.
+// Count mode: the minimums first when they fit in the request, the plain distribution otherwise;
+// the faces' minimums in any case.
 std::vector<std::uint64_t> counts_for_total(const Domain& domain,
                                             const std::vector<EdgeSurvey>& surveys,
                                             std::uint64_t requested, Discretization& result) {
@@ -162,10 +168,22 @@ std::vector<std::uint64_t> counts_for_total(const Domain& domain,
     return {};
   }
   std::uint64_t needed = 0;
+  std::uint64_t kept = 0;
   std::size_t largest = 0;
+  std::size_t widest = 0;
   for (std::size_t i = 0; i < surveys.size(); ++i) {
-    needed += surveys[i].minimum - 1;
+    needed += std::max(surveys[i].minimum, surveys[i].faces_minimum) - 1;
+    kept += surveys[i].faces_minimum - 1;
     if (surveys[i].minimum > surveys[largest].minimum) largest = i;
+    if (surveys[i].faces_minimum > surveys[widest].faces_minimum) widest = i;
+  }
+  if (kept > requested) {
+    throw Error(ErrorCode::kInvalidInput,
+                "boundary_nodes = " + std::to_string(requested) +
+                    " is too few to keep the faces of the domain: " +
+                    detail::edge_label(domain, surveys[widest].edge) +
+                    " needs more new nodes, or its chords cut across other edges or pass on the "
+                    "wrong side of nodes; request more boundary nodes");
   }
   const bool fits = needed <= requested;
   if (!fits) {
@@ -181,7 +199,8 @@ std::vector<std::uint64_t> counts_for_total(const Domain& domain,
   std::vector<detail::AllocationItem> items;
   items.reserve(surveys.size());
   for (const EdgeSurvey& s : surveys) {
-    items.push_back({s.weighted_length, fits ? s.minimum : 1, s.key});
+    items.push_back(
+        {s.weighted_length, fits ? std::max(s.minimum, s.faces_minimum) : s.faces_minimum, s.key});
   }
   detail::Allocation allocation = detail::allocate_sub_edges(items, requested);
   result.size = allocation.average;
@@ -219,7 +238,8 @@ std::vector<std::uint64_t> counts_for_size(const std::vector<EdgeSurvey>& survey
   double new_nodes = 0.0;
   for (const EdgeSurvey& s : surveys) {
     const double ideal = std::ceil(s.weighted_length / size * (1.0 - detail::kCountSlack));
-    const double count = std::max(static_cast<double>(s.minimum), std::max(ideal, 1.0));
+    const double count =
+        std::max({static_cast<double>(std::max(s.minimum, s.faces_minimum)), ideal, 1.0});
     new_nodes += count - 1.0;
     if (new_nodes > static_cast<double>(room)) {
       limit_reached(
@@ -303,13 +323,14 @@ void place_nodes(const Domain& domain, const std::vector<EdgeSurvey>& surveys,
   }
 }
 
-void report(const Domain& domain, const DiscretizeOptions& options, Discretization& result) {
+void report(const Domain& domain, const DiscretizeOptions& options,
+            const std::vector<EdgeSurvey>& surveys, Discretization& result) {
+  constexpr std::size_t kNamed = 3;
   std::vector<EdgeId> skipped;
   for (EdgeId e = 0; e < result.edges.size(); ++e) {
     if (!result.edges[e].discretized) skipped.push_back(e);
   }
   if (!skipped.empty()) {
-    constexpr std::size_t kNamed = 3;
     std::string message = std::to_string(skipped.size()) +
                           (skipped.size() == 1 ? " edge borders no filled face and is"
                                                : " edges border no filled face and are") +
@@ -318,6 +339,22 @@ void report(const Domain& domain, const DiscretizeOptions& options, Discretizati
       message += (i > 0 ? ", " : "") + detail::edge_label(domain, skipped[i]);
     }
     if (skipped.size() > kNamed) message += ", ...";
+    result.diagnostics.push_back({Diagnostic::Level::kNote, message});
+  }
+  std::vector<const EdgeSurvey*> raised;
+  for (const EdgeSurvey& s : surveys) {
+    if (s.faces_minimum > 1) raised.push_back(&s);
+  }
+  if (!raised.empty()) {
+    std::string message = std::to_string(raised.size()) +
+                          (raised.size() == 1 ? " curved edge gets" : " curved edges get") +
+                          " more sub-edges than asked for, so that the chords neither cut "
+                          "across other edges nor pass on the wrong side of nodes: ";
+    for (std::size_t i = 0; i < std::min(raised.size(), kNamed); ++i) {
+      message += (i > 0 ? ", " : "") + detail::edge_label(domain, raised[i]->edge) + " at least " +
+                 std::to_string(raised[i]->faces_minimum);
+    }
+    if (raised.size() > kNamed) message += ", ...";
     result.diagnostics.push_back({Diagnostic::Level::kNote, message});
   }
   if (options.max_chord_deviation && result.max_chord_deviation > *options.max_chord_deviation) {
@@ -335,25 +372,37 @@ Discretization discretize(const Domain& domain, const Subdivision& subdivision,
                           const DiscretizeOptions& options) {
   check_options(options);
   check_inputs(domain, subdivision, options);
-  const std::vector<EdgeSurvey> surveys = survey_edges(domain, subdivision, options);
-  Discretization result;
-  result.edges.resize(domain.edges.size());
-  std::vector<std::uint64_t> counts;
-  if (options.boundary_nodes) {
-    result.mode = DiscretizeMode::kCount;
-    counts = counts_for_total(domain, surveys, *options.boundary_nodes, result);
-  } else {
-    result.mode = options.size ? DiscretizeMode::kSize : DiscretizeMode::kDefaultSize;
-    result.size = options.size.value_or(0.0);
-    if (!surveys.empty()) {
-      if (!options.size) result.size = default_size(surveys, result);
-      counts = counts_for_size(surveys, result.size, options.max_nodes - domain.vertices.size(),
-                               options.max_nodes);
+  std::vector<EdgeSurvey> surveys = survey_edges(domain, subdivision, options);
+  // Shorter sub-edges have tighter caps, so raising the counts of the edges whose chords lose
+  // the faces ends once the caps are clear of everything else; doubling keeps the rounds few.
+  // Each round ends here or raises a count, which the node limit or the request bounds.
+  for (;;) {
+    Discretization result;
+    result.edges.resize(domain.edges.size());
+    std::vector<std::uint64_t> counts;
+    if (options.boundary_nodes) {
+      result.mode = DiscretizeMode::kCount;
+      counts = counts_for_total(domain, surveys, *options.boundary_nodes, result);
+    } else {
+      result.mode = options.size ? DiscretizeMode::kSize : DiscretizeMode::kDefaultSize;
+      result.size = options.size.value_or(0.0);
+      if (!surveys.empty()) {
+        if (!options.size) result.size = default_size(surveys, result);
+        counts = counts_for_size(surveys, result.size, options.max_nodes - domain.vertices.size(),
+                                 options.max_nodes);
+      }
+    }
+    place_nodes(domain, surveys, counts, result);
+    const std::vector<EdgeId> unfaithful = detail::edges_with_unfaithful_chords(domain, result);
+    if (unfaithful.empty()) {
+      report(domain, options, surveys, result);
+      return result;
+    }
+    for (std::size_t i = 0; i < surveys.size(); ++i) {
+      if (std::binary_search(unfaithful.begin(), unfaithful.end(), surveys[i].edge))
+        surveys[i].faces_minimum = 2 * counts[i];
     }
   }
-  place_nodes(domain, surveys, counts, result);
-  report(domain, options, result);
-  return result;
 }
 
 Discretization discretize(const Domain& domain, const DiscretizeOptions& options) {

@@ -43,15 +43,17 @@ struct Item {
   BoundingBox reach;  // the piece's box grown by the resolution: what it may touch
 };
 
+// Works on half coordinates, whose differences cannot overflow: a box across most of the double
+// range would otherwise have an infinite width and no cells.
 class PieceGrid {
  public:
   PieceGrid(const BoundingBox& box, std::size_t count) : box_(box) {
-    const double w = box.width();
-    const double h = box.height();
+    const double w = 0.5 * box.max.x - 0.5 * box.min.x;
+    const double h = 0.5 * box.max.y - 0.5 * box.min.y;
     const double n = std::max<double>(1.0, static_cast<double>(count));
     double columns = 1.0;
     if (w > 0.0 && h > 0.0) {
-      columns = std::sqrt(n * w / h);
+      columns = std::sqrt(n * (w / h));
     } else if (w > 0.0) {
       columns = n;
     }
@@ -80,11 +82,16 @@ class PieceGrid {
   [[nodiscard]] const std::vector<std::vector<std::uint32_t>>& cells() const { return cells_; }
 
  private:
+  // Clamped before the conversion: the boxes grown by the resolution reach past the grid, by
+  // many cells in a thin domain, and a value outside int has no conversion.
   [[nodiscard]] int column_of(double x) const {
-    return std::clamp(static_cast<int>((x - box_.min.x) / cell_width_), 0, columns_ - 1);
+    return cell(0.5 * x - 0.5 * box_.min.x, cell_width_, columns_);
   }
   [[nodiscard]] int row_of(double y) const {
-    return std::clamp(static_cast<int>((y - box_.min.y) / cell_height_), 0, rows_ - 1);
+    return cell(0.5 * y - 0.5 * box_.min.y, cell_height_, rows_);
+  }
+  [[nodiscard]] static int cell(double offset, double size, int count) {
+    return static_cast<int>(std::clamp(offset / size, 0.0, static_cast<double>(count - 1)));
   }
   [[nodiscard]] std::size_t index(int column, int row) const {
     return static_cast<std::size_t>(row) * static_cast<std::size_t>(columns_) +

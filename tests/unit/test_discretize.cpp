@@ -102,6 +102,15 @@ DiscretizeOptions count(std::size_t n) {
   return options;
 }
 
+ErrorCode error_of(const Domain& d, const DiscretizeOptions& options) {
+  try {
+    (void)discretize(d, options);
+  } catch (const Error& e) {
+    return e.code();
+  }
+  return ErrorCode::kInternal;
+}
+
 // Sub-edge chord lengths of one domain edge, in order.
 std::vector<double> chords(const Discretization& result, EdgeId edge) {
   const EdgeDiscretization& record = result.edges[edge];
@@ -203,7 +212,7 @@ TEST(Discretize, RectangleSplitsTheLongSidesAtTheirMidpoints) {
 }
 
 TEST(Discretize, ZeroNodesGivesTheVerticesAndTheDomainEdges) {
-  for (const Domain& d : {unit_square(2, 1, 3, 1), circle({0, 0}, 1), parabola_domain()}) {
+  for (const Domain& d : {unit_square(2, 1, 3, 1), circle({0, 0}, 1)}) {
     const Discretization result = discretize(d, count(0));
     expect_consistent(d, result);
     ASSERT_EQ(result.nodes.size(), d.vertices.size());
@@ -213,6 +222,8 @@ TEST(Discretize, ZeroNodesGivesTheVerticesAndTheDomainEdges) {
       EXPECT_EQ(result.segments[e].second, d.edges[e].second);
     }
   }
+  // Unless the chords would lose a face: the parabola's chord is the straight edge.
+  EXPECT_EQ(error_of(parabola_domain(), count(0)), ErrorCode::kInvalidInput);
 }
 
 TEST(Discretize, ShortEdgeGetsNoNodeAndTheRestAreShared) {
@@ -676,16 +687,69 @@ TEST(Discretize, EdgesInsideAHoleAreNotDiscretisedAndIsolatedVerticesAreNodes) {
   EXPECT_EQ(result.diagnostics[0].level, Diagnostic::Level::kNote);
 }
 
-// -- Options and limits -------------------------------------------------------------------------
+// -- Chords that keep the faces ------------------------------------------------------------------
 
-ErrorCode error_of(const Domain& d, const DiscretizeOptions& options) {
-  try {
-    (void)discretize(d, options);
-  } catch (const Error& e) {
-    return e.code();
+// Twice the signed area enclosed by the chords of every segment.
+double doubled_chord_area(const Discretization& result) {
+  double total = 0.0;
+  for (const BoundarySegment& s : result.segments) {
+    const Point a = result.nodes[s.first].position;
+    const Point b = result.nodes[s.second].position;
+    total += a.x * b.y - a.y * b.x;
   }
-  return ErrorCode::kInternal;
+  return total;
 }
+
+TEST(Discretize, ArcAroundOtherVerticesGetsNodesUntilItsChordsKeepTheFace) {
+  // A half circle from (3, -3) back to (0, 0) around the vertices (1, 0) and (2, 0) of the
+  // other edges: the face is counter-clockwise, but the single chord that the size and the
+  // turning bound allow would leave both vertices outside it and run the loop clockwise.
+  Domain d;
+  for (const Point p : {Point{0, 0}, Point{1, 0}, Point{2, 0}, Point{3, -3}}) d.add_vertex(p);
+  for (VertexId v = 0; v < 3; ++v) d.add_edge(v, v + 1);
+  const EdgeId arc = d.add_edge(3, 0, CircularArcShape{1.0});
+  DiscretizeOptions coarse;
+  coarse.size = 100.0;
+  coarse.max_turn_degrees = 180.0;
+  const Discretization result = discretize(d, coarse);
+  expect_consistent(d, result);
+  EXPECT_GE(result.edges[arc].new_nodes, 1u);
+  EXPECT_GT(doubled_chord_area(result), 0.0);
+  ASSERT_EQ(result.diagnostics.size(), 1u);
+  EXPECT_NE(result.diagnostics[0].message.find("edge 3"), std::string::npos)
+      << result.diagnostics[0].message;
+}
+
+TEST(Discretize, LensArcGetsANodeEvenWhenTheCountGivesItNone) {
+  // A 10 x 10 square with a lens-shaped hole: a straight edge and an arc between the same two
+  // vertices. One node would go to a long side of the square, leaving the arc's chord on top of
+  // the straight edge; the count is met by putting it on the arc instead.
+  Domain d;
+  for (const Point p : {Point{0, 0}, Point{10, 0}, Point{10, 10}, Point{0, 10}}) d.add_vertex(p);
+  for (VertexId v = 0; v < 4; ++v) d.add_edge(v, (v + 1) % 4);
+  const VertexId left = d.add_vertex({4, 5});
+  const VertexId right = d.add_vertex({6, 5});
+  const EdgeId arc = d.add_edge(left, right, CircularArcShape{-0.5});
+  d.add_edge(right, left);
+  DiscretizeOptions one = count(1);
+  one.max_turn_degrees = 0.0;
+  const Discretization result = discretize(d, one);
+  expect_consistent(d, result);
+  EXPECT_EQ(result.nodes.size(), d.vertices.size() + 1);
+  EXPECT_EQ(result.edges[arc].new_nodes, 1u);
+  // With no node to give, the lens cannot be kept.
+  DiscretizeOptions none = count(0);
+  none.max_turn_degrees = 0.0;
+  try {
+    (void)discretize(d, none);
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::kInvalidInput);
+    EXPECT_NE(std::string(e.what()).find("edge 4"), std::string::npos) << e.what();
+  }
+}
+
+// -- Options and limits -------------------------------------------------------------------------
 
 TEST(Discretize, RejectsBadOptions) {
   const Domain d = unit_square();
@@ -805,11 +869,13 @@ TEST(Discretize, AMillionBoundaryNodesTakeWellUnderASecond) {
       "1M nodes: square %.3f s, circle of arcs %.3f s, 100000-gon %.3f s; "
       "100k nodes on a spline %.3f s\n",
       square, arcs, many, spline);
-  // Typically 0.15-0.25 s each (the first, which faults in fresh pages, up to twice that); the
-  // bound leaves room for a loaded machine.
+  // Typically 0.15-0.25 s each (the first, which faults in fresh pages, up to twice that), the
+  // arcs 0.4-0.5 s with the check that their chords keep the faces (a control hull per
+  // sub-edge, and arrays of fresh pages that slow down most when another test runs beside);
+  // the bounds leave room for a loaded machine.
   if (kOptimized && !kSanitized) {
     EXPECT_LT(square, 1.0);
-    EXPECT_LT(arcs, 1.0);
+    EXPECT_LT(arcs, 3.0);
     EXPECT_LT(many, 1.0);
   }
 }

@@ -256,6 +256,25 @@ TEST(Validate, CloseButSeparateCurvesAreAccepted) {
   EXPECT_TRUE(of_kind(validate(d), ViolationKind::kEdgeCrossing).empty());
 }
 
+TEST(Validate, ThinAndHugeDomainsKeepTheirPiecesInTheGrid) {
+  // The pieces' boxes grow by the resolution, 1e-10 of the domain's size: for this triangle,
+  // 1e-21 wide, that is about 1e12 cell widths past the grid.
+  Domain thin;
+  add_loop(thin, {{-5.7220458984375e-06, 8.87843137254902},
+                  {-5.7220458984375025e-06, -5.7220458984375025e-06},
+                  {-5.7220458984375e-06, -5.7220458984375025e-06}});
+  EXPECT_TRUE(validate(thin).ok()) << all_messages(validate(thin));
+  // A box wider than the largest double: its width is infinite, half of it is not.
+  Domain huge;
+  add_loop(huge, {{-1e308, -1e308}, {1e308, -1e308}, {1e308, 1e308}, {-1e308, 1e308}});
+  huge.add_vertex({0, 1e308});
+  huge.add_vertex({0, 0});
+  huge.add_edge(5, 4);
+  const DomainReport report = validate(huge);
+  const Violation on_edge = only(report, ViolationKind::kVertexOnEdge);
+  EXPECT_TRUE(mentions(on_edge, "vertex 4")) << on_edge.message;
+}
+
 TEST(Validate, SplineLoopIntersectsItself) {
   Domain d;
   const VertexId a = d.add_vertex({0, 0});

@@ -200,6 +200,22 @@ TEST(Pipeline, NonFiniteVertexIsLeftToValidation) {
   }
 }
 
+TEST(Pipeline, VertexOnAnEdgeIsFoundAcrossTheWholeDoubleRange) {
+  // The vertex grid's box is wider than the largest double, and so are the products that
+  // would order the two vertices along the bottom edge.
+  Domain domain;
+  for (const Point p : {Point{-1e308, -1e308}, Point{1e308, -1e308}, Point{1e308, 1e308},
+                        Point{-1e308, 1e308}, Point{5e307, -1e308}, Point{-5e307, -1e308}})
+    domain.add_vertex(p);
+  for (VertexId v = 0; v < 4; ++v) domain.add_edge(v, (v + 1) % 4);
+  const RepairResult repaired = repair_domain(domain);
+  ASSERT_EQ(repaired.domain.edges.size(), 6u);
+  EXPECT_EQ(repaired.domain.edges[0].second, 5u);
+  EXPECT_EQ(repaired.domain.edges[1].first, 5u);
+  EXPECT_EQ(repaired.domain.edges[1].second, 4u);
+  EXPECT_EQ(repaired.domain.edges[2].first, 4u);
+}
+
 TEST(Pipeline, CrossingEdgesAreRefusedWithTheirIds) {
   Domain domain;
   for (const Point p :

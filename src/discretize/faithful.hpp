@@ -1,0 +1,24 @@
+// Whether the sub-edges of a discretisation keep the faces of the domain. The later stages see
+// only the chords of curved sub-edges, so a chord that cuts across another edge, passes on the
+// wrong side of a node, or coincides with another chord (an arc and the straight edge between
+// the same two vertices, with no node on the arc) gives them another planar graph: faces merge,
+// change their nesting or turn inside out.
+#pragma once
+
+#include <vector>
+
+#include "planemesh/discretize.hpp"
+#include "planemesh/domain.hpp"
+
+namespace planemesh::detail {
+
+// The curved edges with a sub-edge whose region between curve and chord (the cap) is not free:
+// it holds a node other than the sub-edge's ends, or another sub-edge's chord meets it other
+// than at those ends. When no cap is, each curve can be moved onto its chords within its caps
+// without touching anything else, so the chords bound the same faces with the same nesting and
+// orientation. A cap is tested through the convex hull of its curve's control points, so the
+// answer is conservative; it tightens as the sub-edges get shorter. The edges come sorted.
+[[nodiscard]] std::vector<EdgeId> edges_with_unfaithful_chords(const Domain& domain,
+                                                               const Discretization& result);
+
+}  // namespace planemesh::detail
