@@ -20,6 +20,8 @@ double exit_score(const Point& a, const Point& b, const Point& p) {
   return norm > 0 ? (nx * dx + ny * dy) / norm : 0.0;
 }
 
+}  // namespace
+
 Location classify_inside(TriangleId t, const Sign (&side)[3]) {
   int zeros = 0;
   int zero_edge = -1;
@@ -37,8 +39,6 @@ Location classify_inside(TriangleId t, const Sign (&side)[3]) {
   // On two edge lines: the vertex they share is the one opposite the third edge.
   return {LocationKind::kOnVertex, t, nonzero_edge};
 }
-
-}  // namespace
 
 Location locate_by_walk(const Triangulation& mesh, const Point& p, TriangleId start,
                         std::uint64_t& steps) {

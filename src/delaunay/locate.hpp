@@ -20,6 +20,10 @@ struct Location {
   int local = -1;
 };
 
+// The location of a point in triangle t, given the side of each edge k it lies on (none
+// negative): inside, on the one edge whose side is zero, or on the vertex two zeros meet at.
+[[nodiscard]] Location classify_inside(TriangleId t, const Sign (&side)[3]);
+
 // Walks from `start` toward p. In each triangle the exact orient2d tells which edges have p
 // strictly beyond them; when two do, the one whose outward normal at its midpoint points most
 // directly at p is crossed (the paper's choice; any of them is correct). On a Delaunay

@@ -14,24 +14,10 @@ WalkOutcome stopped(HalfEdge h) {
 
 // p is in t (no side negative): in it, on an edge or on a vertex; a constrained edge stops.
 WalkOutcome arrive(const Triangulation& mesh, TriangleId t, const Sign (&side)[3]) {
-  int zeros = 0;
-  int zero_edge = -1;
-  int nonzero_edge = -1;
-  for (int k = 0; k < 3; ++k) {
-    if (side[k] == Sign::kZero) {
-      ++zeros;
-      zero_edge = k;
-    } else {
-      nonzero_edge = k;
-    }
-  }
-  if (zeros == 0) return {{LocationKind::kInTriangle, t, -1}, kInvalid};
-  if (zeros == 1) {
-    const HalfEdge h = half_edge(t, zero_edge);
-    if (mesh.is_constrained(h)) return stopped(h);
-    return {{LocationKind::kOnEdge, t, zero_edge}, kInvalid};
-  }
-  return {{LocationKind::kOnVertex, t, nonzero_edge}, kInvalid};
+  const Location where = classify_inside(t, side);
+  if (where.kind == LocationKind::kOnEdge && mesh.is_constrained(half_edge(t, where.local)))
+    return stopped(half_edge(t, where.local));
+  return {where, kInvalid};
 }
 
 struct Wedge {
