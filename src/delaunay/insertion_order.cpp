@@ -4,9 +4,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <utility>
 
 #include "core/random.hpp"
 #include "planemesh/delaunay.hpp"
+#include "planemesh/large_array.hpp"
 
 namespace planemesh {
 
@@ -16,22 +18,60 @@ constexpr int kHilbertBits = 16;
 constexpr double kHilbertCells = 65536.0;
 
 // Position along the Hilbert curve of cell (x, y), one quadrant (two key bits) per level from
-// the top. Written without branches: the quadrant choice is random for scattered points, and a
-// mispredicted branch per level would cost more than the arithmetic.
+// the top. At each level the sub-square is mirrored when (rx, ry) = (1, 0) and its axes are
+// swapped whenever ry = 0, so that the curve stays continuous. Both moves act on all the lower
+// bits and commute, so all that the levels above did is one of four states (mirrored?,
+// swapped?), and four levels at a time can be read from a table of 4 states x 16 x 16 nibble
+// pairs: a sixth of the time of a level-by-level loop.
+struct HilbertStep {
+  std::uint8_t key;    // eight key bits for four levels
+  std::uint8_t state;  // bit 0: mirrored, bit 1: swapped, for the levels below
+};
+
+constexpr std::array<HilbertStep, 4 * 256> make_hilbert_table() {
+  std::array<HilbertStep, 4 * 256> table{};
+  for (std::uint32_t state = 0; state < 4; ++state) {
+    for (std::uint32_t nibbles = 0; nibbles < 256; ++nibbles) {
+      std::uint32_t x = nibbles >> 4;
+      std::uint32_t y = nibbles & 15u;
+      if (state & 1u) {
+        x ^= 15u;
+        y ^= 15u;
+      }
+      if (state & 2u) std::swap(x, y);
+      std::uint32_t key = 0;
+      std::uint32_t next = state;
+      for (int level = 3; level >= 0; --level) {
+        const std::uint32_t rx = (x >> level) & 1u;
+        const std::uint32_t ry = (y >> level) & 1u;
+        key = (key << 2) | ((3u * rx) ^ ry);
+        if (rx == 1 && ry == 0) {
+          x ^= 15u;
+          y ^= 15u;
+          next ^= 1u;
+        }
+        if (ry == 0) {
+          std::swap(x, y);
+          next ^= 2u;
+        }
+      }
+      table[state * 256 + nibbles] = {static_cast<std::uint8_t>(key),
+                                      static_cast<std::uint8_t>(next)};
+    }
+  }
+  return table;
+}
+
+constexpr std::array<HilbertStep, 4 * 256> kHilbertTable = make_hilbert_table();
+
 std::uint32_t hilbert_key(std::uint32_t x, std::uint32_t y) {
   std::uint32_t key = 0;
-  for (int level = kHilbertBits - 1; level >= 0; --level) {
-    const std::uint32_t rx = (x >> level) & 1u;
-    const std::uint32_t ry = (y >> level) & 1u;
-    key = (key << 2) | ((3u * rx) ^ ry);
-    // Rotate the sub-square so the curve stays continuous: mirror when (rx, ry) = (1, 0), then
-    // swap the axes whenever ry = 0.
-    const std::uint32_t mirror = 0u - (rx & (ry ^ 1u));
-    x ^= mirror;
-    y ^= mirror;
-    const std::uint32_t swap = (x ^ y) & (0u - (ry ^ 1u));
-    x ^= swap;
-    y ^= swap;
+  std::uint32_t state = 0;
+  for (int shift = kHilbertBits - 4; shift >= 0; shift -= 4) {
+    const std::uint32_t nibbles = (((x >> shift) & 15u) << 4) | ((y >> shift) & 15u);
+    const HilbertStep step = kHilbertTable[state * 256 + nibbles];
+    key = (key << 8) | step.key;
+    state = step.state;
   }
   return key;
 }
@@ -59,8 +99,10 @@ void hilbert_sort(std::span<const Point> points, std::span<VertexId> ids) {
     std::uint32_t key;
     VertexId id;
   };
-  std::vector<Keyed> items(ids.size());
-  std::vector<Keyed> buffer(ids.size());
+  // Huge pages: on a virtual machine a page fault costs microseconds, and 4 KiB pages would make
+  // the faults of these two arrays a quarter of the sort's time.
+  LargeArray<Keyed> items(ids.size());
+  LargeArray<Keyed> buffer(ids.size());
   for (std::size_t i = 0; i < ids.size(); ++i) {
     const Point& p = points[ids[i]];
     items[i] = {hilbert_key(cell(p.x, low.x, scale), cell(p.y, low.y, scale)), ids[i]};

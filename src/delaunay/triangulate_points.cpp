@@ -46,10 +46,16 @@ DelaunayResult triangulate_points(std::span<const Point> points, const DelaunayO
   start = Clock::now();
   Triangulation& mesh = result.triangulation;
   mesh.reserve(points.size() + 4, 2 * points.size() + 8);
-  for (const VertexId v : order) mesh.add_vertex(points[v], 1.0, kVertexFixed);
+  // The gather reads the input in the order's random sequence: fetching ahead hides the misses.
+  constexpr std::size_t kPrefetchDistance = 16;
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    if (i + kPrefetchDistance < order.size())
+      __builtin_prefetch(&points[order[i + kPrefetchDistance]]);
+    mesh.add_vertex(points[order[i]], 1.0, kVertexFixed);
+  }
   const VertexId first_corner = add_enclosing_rectangle(mesh, box);
 
-  std::vector<VertexId> ranks(points.size());
+  LargeArray<VertexId> ranks(points.size());
   for (std::size_t i = 0; i < ranks.size(); ++i) ranks[i] = static_cast<VertexId>(i);
   insert_vertices(mesh, ranks, first_corner, options, result.stats, result.duplicates);
   for (DuplicatePoint& d : result.duplicates) d = {order[d.vertex], order[d.kept]};
