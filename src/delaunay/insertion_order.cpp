@@ -81,16 +81,17 @@ std::uint32_t cell(double value, double low, double scale) {
   return static_cast<std::uint32_t>(std::clamp(c, 0.0, kHilbertCells - 1.0));
 }
 
-// Sorts ids[begin, end) along the Hilbert curve of the points' bounding box.
-void hilbert_sort(std::span<const Point> points, std::span<VertexId> ids) {
+// Sorts ids along the Hilbert curve of their points' bounding box; at[i] is the point of ids[i],
+// so that every read is sequential.
+void hilbert_sort(std::span<const Point> at, std::span<VertexId> ids) {
   if (ids.size() < 2) return;
-  Point low = points[ids[0]];
+  Point low = at[0];
   Point high = low;
-  for (const VertexId v : ids) {
-    low.x = std::min(low.x, points[v].x);
-    low.y = std::min(low.y, points[v].y);
-    high.x = std::max(high.x, points[v].x);
-    high.y = std::max(high.y, points[v].y);
+  for (const Point& p : at) {
+    low.x = std::min(low.x, p.x);
+    low.y = std::min(low.y, p.y);
+    high.x = std::max(high.x, p.x);
+    high.y = std::max(high.y, p.y);
   }
   const double extent = std::max(high.x - low.x, high.y - low.y);
   const double scale = extent > 0 ? kHilbertCells / extent : 0.0;
@@ -104,8 +105,7 @@ void hilbert_sort(std::span<const Point> points, std::span<VertexId> ids) {
   LargeArray<Keyed> items(ids.size());
   LargeArray<Keyed> buffer(ids.size());
   for (std::size_t i = 0; i < ids.size(); ++i) {
-    const Point& p = points[ids[i]];
-    items[i] = {hilbert_key(cell(p.x, low.x, scale), cell(p.y, low.y, scale)), ids[i]};
+    items[i] = {hilbert_key(cell(at[i].x, low.x, scale), cell(at[i].y, low.y, scale)), ids[i]};
   }
   for (int shift = 0; shift < 32; shift += 16) {
     std::vector<std::uint32_t> counts(65537, 0);
@@ -135,13 +135,17 @@ std::vector<VertexId> insertion_order(std::span<const Point> points, InsertionOr
     case InsertionOrder::kBrio: {
       SplitMix64 rng(seed);
       shuffle(std::span<VertexId>(ids), rng);
+      // One gather in the shuffled order, after which each round reads its points in sequence.
+      LargeArray<Point> shuffled(ids.size());
+      for (std::size_t i = 0; i < ids.size(); ++i) shuffled[i] = points[ids[i]];
       // Rounds: the last holds half of the points, the one before a quarter, ... down to a first
       // round small enough to need no order at all.
       constexpr std::size_t kFirstRound = 64;
       std::size_t end = ids.size();
       while (end > kFirstRound) {
         const std::size_t begin = end / 2;
-        hilbert_sort(points, std::span<VertexId>(ids).subspan(begin, end - begin));
+        hilbert_sort(std::span<const Point>(shuffled).subspan(begin, end - begin),
+                     std::span<VertexId>(ids).subspan(begin, end - begin));
         end = begin;
       }
       break;
