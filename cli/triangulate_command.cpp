@@ -29,7 +29,8 @@ const char* const kTriangulateHelp =
     "  --msh-binary                 binary .msh output; default ASCII\n"
     "  --algorithm NAME             bowyer-watson (empty circumcircle) or flip (inner angles);\n"
     "                               default bowyer-watson\n"
-    "  --order NAME                 insertion order: brio, hilbert or random; default brio\n"
+    "  --insertion-order NAME       brio, hilbert or random; default brio (also accepted as\n"
+    "                               --order NAME, as in the mesh command)\n"
     "  --locate NAME                start of the point location walk: auto (quadtree for random\n"
     "                               order, last triangle otherwise), last or quadtree; default "
     "auto\n"
@@ -55,12 +56,14 @@ DelaunayOptions delaunay_options(Arguments& args) {
                                   ? Retriangulation::kInnerAngles
                                   : Retriangulation::kEmptyCircumcircle;
   }
-  if (auto v = args.value({"--order"})) {
-    const auto name = choice("--order", *v, {"hilbert", "brio", "random"});
+  auto take_insertion_order = [&](const char* option, const std::string& value) {
+    const auto name = choice(option, value, {"hilbert", "brio", "random"});
     options.order = name == "random" ? InsertionOrder::kRandom
                     : name == "brio" ? InsertionOrder::kBrio
                                      : InsertionOrder::kHilbert;
-  }
+  };
+  if (auto v = args.value({"--order"})) take_insertion_order("--order", *v);
+  if (auto v = args.value({"--insertion-order"})) take_insertion_order("--insertion-order", *v);
   if (auto v = args.value({"--locate"})) {
     const auto name = choice("--locate", *v, {"auto", "last", "quadtree"});
     options.location = name == "last"       ? PointLocation::kLastTriangle

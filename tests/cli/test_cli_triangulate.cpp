@@ -59,7 +59,7 @@ TEST(CliTriangulate, OutputIsByteIdenticalAcrossRunsAndAlgorithms) {
   const auto dir = testing::scratch_dir("cli-det");
   write_file(dir / "in.node", node_text(testing::random_points(3000, 9), 1));
   for (const std::string variant :
-       {"--order random --seed 5", "--order brio --seed 5 --algorithm flip"}) {
+       {"--order random --seed 5", "--insertion-order brio --seed 5 --algorithm flip"}) {
     const std::string base =
         cli() + " triangulate --quiet " + (dir / "in.node").string() + " " + variant;
     ASSERT_EQ(testing::run_command(base + " -o " + (dir / "a.ele").string()).status, 0);
