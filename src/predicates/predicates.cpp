@@ -113,6 +113,7 @@ Expansion<4> lift(const Point& p) {
 struct RefinedLift {
   double head;
   double rest;
+  double roundoff;  // sum of the magnitudes of every low part and tail: zero when exact
 };
 
 RefinedLift refined_lift(const Difference& x, const Difference& y) {
@@ -120,13 +121,16 @@ RefinedLift refined_lift(const Difference& x, const Difference& y) {
   const TwoTerm yy = two_square(y.head);
   const TwoTerm sum = two_sum(xx.high, yy.high);
   const double rest = (sum.low + (xx.low + yy.low)) + 2.0 * (x.head * x.tail + y.head * y.tail);
-  return {sum.high, rest};
+  const double roundoff =
+      std::abs(sum.low) + std::abs(xx.low) + std::abs(yy.low) + std::abs(x.tail) + std::abs(y.tail);
+  return {sum.high, rest, roundoff};
 }
 
 struct RefinedMinor {
   double head;
   double rest;
   double magnitude;  // |first product| + |second product| as rounded, for the permanent
+  double roundoff;
 };
 
 RefinedMinor refined_minor(const Difference& xj, const Difference& yk, const Difference& xk,
@@ -137,20 +141,25 @@ RefinedMinor refined_minor(const Difference& xj, const Difference& yk, const Dif
   const double rest =
       (head.low + (first.low - second.low)) +
       ((xj.head * yk.tail + xj.tail * yk.head) - (xk.head * yj.tail + xk.tail * yj.head));
-  return {head.high, rest, std::abs(first.high) + std::abs(second.high)};
+  const double roundoff = std::abs(head.low) + std::abs(first.low) + std::abs(second.low) +
+                          std::abs(xj.tail) + std::abs(yk.tail) + std::abs(xk.tail) +
+                          std::abs(yj.tail);
+  return {head.high, rest, std::abs(first.high) + std::abs(second.high), roundoff};
 }
 
 struct RefinedTerm {
   double head;
   double rest;
   double magnitude;
+  double roundoff;
 };
 
 RefinedTerm refined_term(const RefinedLift& lift, const RefinedMinor& minor) {
   const TwoTerm head = two_product(lift.head, minor.head);
   const double rest =
       head.low + ((lift.head * minor.rest + lift.rest * minor.head) + lift.rest * minor.rest);
-  return {head.high, rest, lift.head * minor.magnitude};
+  return {head.high, rest, lift.head * minor.magnitude,
+          std::abs(head.low) + lift.roundoff + minor.roundoff};
 }
 
 // The 3x3 determinant of the offsets of a, b, c from d when all of them are exact doubles, as in
@@ -252,8 +261,12 @@ Refinement orient2d_refinement(const Point& a, const Point& b, const Point& c) {
   const double rest =
       (head.low + (left.low - right.low)) +
       ((acx.head * bcy.tail + acx.tail * bcy.head) - (acy.head * bcx.tail + acy.tail * bcx.head));
+  const double roundoff = std::abs(head.low) + std::abs(left.low) + std::abs(right.low) +
+                          std::abs(acx.tail) + std::abs(bcy.tail) + std::abs(acy.tail) +
+                          std::abs(bcx.tail);
   return {head.high + rest,
-          kProductPairRefinedFactor * (std::abs(left.high) + std::abs(right.high))};
+          kProductPairRefinedFactor * (std::abs(left.high) + std::abs(right.high)),
+          roundoff == 0.0};
 }
 
 Refinement dot_refinement(const Point& a, const Point& apex, const Point& b) {
@@ -267,8 +280,12 @@ Refinement dot_refinement(const Point& a, const Point& apex, const Point& b) {
   const double rest =
       (head.low + (along_x.low + along_y.low)) +
       ((ax.head * bx.tail + ax.tail * bx.head) + (ay.head * by.tail + ay.tail * by.head));
+  const double roundoff = std::abs(head.low) + std::abs(along_x.low) + std::abs(along_y.low) +
+                          std::abs(ax.tail) + std::abs(bx.tail) + std::abs(ay.tail) +
+                          std::abs(by.tail);
   return {head.high + rest,
-          kProductPairRefinedFactor * (std::abs(along_x.high) + std::abs(along_y.high))};
+          kProductPairRefinedFactor * (std::abs(along_x.high) + std::abs(along_y.high)),
+          roundoff == 0.0};
 }
 
 Refinement incircle_refinement(const Point& a, const Point& b, const Point& c, const Point& d) {
@@ -290,7 +307,9 @@ Refinement incircle_refinement(const Point& a, const Point& b, const Point& c, c
   const TwoTerm total = two_sum(partial.high, c_term.head);
   const double rest = (partial.low + total.low) + ((a_term.rest + b_term.rest) + c_term.rest);
   const double permanent = (a_term.magnitude + b_term.magnitude) + c_term.magnitude;
-  return {total.high + rest, kIncircleRefinedFactor * permanent};
+  const double roundoff = std::abs(partial.low) + std::abs(total.low) + a_term.roundoff +
+                          b_term.roundoff + c_term.roundoff;
+  return {total.high + rest, kIncircleRefinedFactor * permanent, roundoff == 0.0};
 }
 
 // a.x b.y - a.y b.x + b.x c.y - b.y c.x + c.x a.y - c.y a.x: the orientation determinant expanded
@@ -349,7 +368,9 @@ Sign orient2d_slow(const Point& a, const Point& b, const Point& c) noexcept {
   std::array<Point, 3> points{a, b, c};
   fit_into_window(points, kQuadraticWindow);
   const Refinement refined = orient2d_refinement(points[0], points[1], points[2]);
-  if (std::abs(refined.estimate) > refined.error_bound) return sign_of(refined.estimate);
+  if (refined.exact || std::abs(refined.estimate) > refined.error_bound) {
+    return sign_of(refined.estimate);
+  }
   return orient2d_exact(points[0], points[1], points[2]);
 }
 
@@ -361,7 +382,9 @@ Sign dot_sign_slow(const Point& a, const Point& apex, const Point& b) noexcept {
   std::array<Point, 3> points{a, apex, b};
   fit_into_window(points, kQuadraticWindow);
   const Refinement refined = dot_refinement(points[0], points[1], points[2]);
-  if (std::abs(refined.estimate) > refined.error_bound) return sign_of(refined.estimate);
+  if (refined.exact || std::abs(refined.estimate) > refined.error_bound) {
+    return sign_of(refined.estimate);
+  }
   return dot_exact(points[0], points[1], points[2]);
 }
 
@@ -369,7 +392,9 @@ Sign incircle_slow(const Point& a, const Point& b, const Point& c, const Point& 
   std::array<Point, 4> points{a, b, c, d};
   fit_into_window(points, kQuarticWindow);
   const Refinement refined = incircle_refinement(points[0], points[1], points[2], points[3]);
-  if (std::abs(refined.estimate) > refined.error_bound) return sign_of(refined.estimate);
+  if (refined.exact || std::abs(refined.estimate) > refined.error_bound) {
+    return sign_of(refined.estimate);
+  }
   return incircle_exact(points[0], points[1], points[2], points[3]);
 }
 

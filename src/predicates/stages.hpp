@@ -41,9 +41,15 @@ void fit_into_window(std::array<Point, Count>& points, const ExponentWindow& win
 // An estimate of a determinant and a bound on its error: when |estimate| > error_bound, the sign
 // of the estimate is the sign of the exact determinant. Accurate to about 2^-100 relative to the
 // sum of the absolute values of the determinant's terms.
+//
+// `exact` says that no step rounded: the differences had no tails and every error-free
+// transformation left a zero low part, so the estimate is the determinant itself, zero included.
+// Inputs on a binary grid with few bits (the cocircular and collinear cases of grids) end here
+// instead of in the expansion arithmetic.
 struct Refinement {
   double estimate;
   double error_bound;
+  bool exact;
 };
 
 [[nodiscard]] Refinement orient2d_refinement(const Point& a, const Point& b, const Point& c);

@@ -512,7 +512,12 @@ TEST(Predicates, StagesAgainstReference) {
       return "bound violated for exact " + exact.get_str() + ", filter " + std::to_string(f.value) +
              ", refinement " + std::to_string(r.estimate);
     });
+    // A refinement that claims to be exact must be the determinant itself.
+    bound_tally.record(!r.exact || mpq_class(r.estimate) == exact, [&] {
+      return "refinement claimed exact " + std::to_string(r.estimate) + " for " + exact.get_str();
+    });
   };
+  Tally grid_tally("refinements on small-integer grids are exact");
   for (int i = 0; i < scaled_count(30000); ++i) {
     const double extent = g.coin() ? 1.0 : 1e-4;
     const double centre = g.coin() ? 0.0 : 1e6;
@@ -549,6 +554,19 @@ TEST(Predicates, StagesAgainstReference) {
       point = {static_cast<double>(g.integer(-9, 9)), static_cast<double>(g.integer(-9, 9))};
     }
     const mpq_class grid_circle = incircle_value(grid[0], grid[1], grid[2], grid[3]);
+    // Nine-bit lifts times ten-bit minors: nothing rounds, so the refinement alone decides.
+    const detail::Refinement grid_refined =
+        detail::incircle_refinement(grid[0], grid[1], grid[2], grid[3]);
+    grid_tally.record(grid_refined.exact && mpq_class(grid_refined.estimate) == grid_circle, [&] {
+      return "incircle_refinement" + describe(grid[0]) + describe(grid[1]) + describe(grid[2]) +
+             describe(grid[3]);
+    });
+    const detail::Refinement grid_orientation =
+        detail::orient2d_refinement(grid[0], grid[1], grid[2]);
+    grid_tally.record(
+        grid_orientation.exact &&
+            mpq_class(grid_orientation.estimate) == orient2d_value(grid[0], grid[1], grid[2]),
+        [&] { return "orient2d_refinement" + describe(grid[0]) + describe(grid[1]); });
     exact_tally.record(
         detail::incircle_exact(grid[0], grid[1], grid[2], grid[3]) == sign_of(grid_circle), [&] {
           return "incircle_exact" + describe(grid[0]) + describe(grid[1]) + describe(grid[2]) +
