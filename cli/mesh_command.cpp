@@ -46,6 +46,8 @@ const char* const kMeshHelp =
     "  --no-size-field              guaranteed mode: do not bound areas by the boundary edge\n"
     "                               lengths (only angles and --max-area refine)\n"
     "  --no-boundary-steiner        never split boundary segments (Triangle's -Y)\n"
+    "  --convex-hull                mesh the convex hull of the domain's vertices, so that\n"
+    "                               open linework is meshed (Triangle's -c)\n"
     "  --criterion NAME             weighted, alpha, radius-ratio, inradius-semiperimeter,\n"
     "                               incircle-area, semiperimeter-product, inradius-longest-edge\n"
     "                               or size; implies --refine criterion\n"
@@ -147,6 +149,7 @@ auto parse_name(const std::string& value, Parse parse) {
 
 MeshOptions mesh_options(Arguments& args) {
   MeshOptions options;
+  options.convex_hull = args.flag("--convex-hull");
   if (auto v = args.value({"--boundary-nodes"}))
     options.discretize.boundary_nodes = parse_unsigned("--boundary-nodes", *v);
   if (auto v = args.value({"--size"})) options.discretize.size = parse_positive("--size", *v);

@@ -205,4 +205,12 @@ void throw_if_invalid(const DomainReport& report);
 // The faces of a valid domain. Throws as throw_if_invalid when the domain is invalid.
 [[nodiscard]] Subdivision compute_subdivision(const Domain& domain);
 
+// Triangle's -c: the domain with the boundary of the convex hull of its vertices added, as
+// straight kUnspecified edges through every vertex on it (where a straight edge already joins two
+// consecutive hull vertices, none is added). Open linework then bounds a filled face: the hull's
+// inside, less the faces that hole seeds or directed edges make empty. The hull is that of the
+// vertices: a curved edge that bulges beyond it crosses an added edge, which validate() reports.
+// A domain whose vertices all lie on one line is returned unchanged.
+[[nodiscard]] Domain enclose_in_convex_hull(const Domain& domain);
+
 }  // namespace planemesh

@@ -28,6 +28,9 @@
 namespace planemesh {
 
 struct MeshOptions {
+  // Triangle's -c: mesh the convex hull of the domain's vertices (enclose_in_convex_hull, before
+  // repair), so that open linework, which bounds no filled face, is meshed as constraints.
+  bool convex_hull = false;
   DiscretizeOptions discretize{};
   BoundaryOptions boundary{};
   RefineOptions refine{};  // its retriangulation follows boundary.delaunay's
@@ -65,8 +68,8 @@ struct MeshResult {
 };
 
 // Runs every stage. Throws Error(kInvalidDomain) with every violation when the domain is
-// invalid, Error(kInvalidInput) for an order other than 1 or 2, and the errors of the stages
-// otherwise.
+// invalid or has no filled face, Error(kInvalidInput) for an order other than 1 or 2, and the
+// errors of the stages otherwise.
 [[nodiscard]] MeshResult generate(const Domain& domain, const MeshOptions& options = {});
 
 }  // namespace planemesh

@@ -153,7 +153,8 @@ MeshResult generate(const Domain& input, const MeshOptions& options) {
   }
   MeshResult result;
   Stopwatch start;
-  RepairResult repaired = repair_domain(input);
+  RepairResult repaired =
+      repair_domain(options.convex_hull ? enclose_in_convex_hull(input) : input);
   append(result.diagnostics, repaired.diagnostics);
   const Domain& domain = repaired.domain;
   const DomainReport report = validate(domain);
@@ -163,6 +164,13 @@ MeshResult generate(const Domain& input, const MeshOptions& options) {
       result.diagnostics.push_back({Diagnostic::Level::kWarning, v.message});
   }
   result.faces = *report.subdivision;
+  if (result.faces.subdomains().empty()) {
+    throw Error(ErrorCode::kInvalidDomain,
+                "nothing to mesh: no face of the domain is filled (" +
+                    std::to_string(domain.edges.size()) +
+                    " edges bound no region); to mesh the convex hull of open linework, set "
+                    "MeshOptions::convex_hull (the CLI's --convex-hull, Triangle's -c)");
+  }
   // Triangle ignores hole and region points outside every region, and real files rely on it.
   for (const std::size_t seed : result.faces.faces[kUnboundedFace].seeds) {
     const Region& region = domain.regions[seed];
