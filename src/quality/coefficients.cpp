@@ -142,9 +142,15 @@ double weighted_quality(const Point& a, const Point& b, const Point& c, double w
                         double wc) {
   if (!counter_clockwise(a, b, c)) return std::numeric_limits<double>::infinity();
   // The cube root of each weight rather than of their product: the product of three extreme
-  // weights can overflow or underflow where G itself is representable.
-  const double g = std::cbrt(wa) * std::cbrt(wb) * std::cbrt(wc);
-  return g * g / std::abs(signed_area(a, b, c));
+  // weights can overflow or underflow where G itself is representable. The weights are first
+  // divided by 2^e, e the exponent of the largest: the cube root of 2^k w is no exact image of
+  // the cube root of w unless 3 divides k, and the quality must not depend on the unit of length
+  // (a domain scaled by a power of two is refined into the scaled mesh).
+  const double largest = std::max({wa, wb, wc});
+  const int e = largest > 0.0 && std::isfinite(largest) ? std::ilogb(largest) : 0;
+  const double g =
+      std::cbrt(std::ldexp(wa, -e)) * std::cbrt(std::ldexp(wb, -e)) * std::cbrt(std::ldexp(wc, -e));
+  return std::ldexp(g * g, 2 * e) / std::abs(signed_area(a, b, c));
 }
 
 double signed_area(const Point& a, const Point& b, const Point& c) {

@@ -207,6 +207,7 @@ class Refiner {
     const double mean =
         boundary_.segments.empty() ? 1.0 : total / static_cast<double>(boundary_.segments.size());
     for (VertexId v = 0; v < n; ++v) mesh_.set_weight(v, count[v] > 0 ? sum[v] / count[v] : mean);
+    weight_exponent_ = std::ilogb(mean);
   }
 
   void build_area_bounds() {
@@ -262,7 +263,7 @@ class Refiner {
       // The weighted criterion's threshold 2 (§5.2.1) as an area bound: S <= G^2 / 2.
       const auto v = mesh_.vertices(t);
       const double g = cube_root_weight(v[0]) * cube_root_weight(v[1]) * cube_root_weight(v[2]);
-      bound = std::min(bound, 0.5 * g * g);
+      bound = std::min(bound, std::ldexp(0.5 * g * g, 2 * weight_exponent_));
     }
     if (std::isfinite(bound) && area > 0.0) key = bound / area;
     if (min_ratio_ > 0.0 && area > 0.0) {
@@ -284,9 +285,13 @@ class Refiner {
   }
 
   // Weights never change once a vertex exists, and every assessment needs their cube roots.
+  // They are taken of the weight over 2^weight_exponent_, which moves with the domain's scale:
+  // the cube root of 2^k w is no exact image of the cube root of w unless 3 divides k, and a
+  // rounding that depends on the unit of length would change which triangles are too large.
   [[nodiscard]] double cube_root_weight(VertexId v) const {
     if (v >= cube_roots_.size()) cube_roots_.resize(mesh_.vertex_count() * 3 / 2 + 64, -1.0);
-    if (cube_roots_[v] < 0.0) cube_roots_[v] = std::cbrt(mesh_.weight(v));
+    if (cube_roots_[v] < 0.0)
+      cube_roots_[v] = std::cbrt(std::ldexp(mesh_.weight(v), -weight_exponent_));
     return cube_roots_[v];
   }
 
@@ -699,6 +704,7 @@ class Refiner {
   double min_area_ = 0.0;
   SpacingGrid grid_;
   std::vector<double> region_bound_;
+  int weight_exponent_ = 0;                 // of the mean boundary edge length
   mutable std::vector<double> cube_roots_;  // per vertex, -1 until computed
 
   TriangleHeap heap_;  // criterion mode: the paper's worst-first order

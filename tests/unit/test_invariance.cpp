@@ -151,13 +151,14 @@ double position_tolerance(const Similarity& f) {
 // Scaling by a power of two changes only the exponents: every sum, product, quotient and square
 // root of coordinates is the exact image of the original one, and so is every exact predicate's
 // decision. The mesh must come out bit for bit the same, scaled. A constant with a length unit
-// anywhere in the pipeline (an absolute tolerance, a size bound not derived from the domain)
+// anywhere in the pipeline (an absolute tolerance, a size bound not derived from the domain), or
+// a function whose rounding depends on the exponent of its argument (a cube root of a length),
 // makes this fail.
-void expect_exact_image(const Case& c, double scale) {
+void expect_exact_image(const Case& c, double scale, const MeshOptions& options = {}) {
   const Similarity f{"", scale, {}};
   const Domain domain = c.make();
-  const Mesh base = generate(domain).mesh;
-  const Mesh moved = generate(transformed(domain, f)).mesh;
+  const Mesh base = generate(domain, options).mesh;
+  const Mesh moved = generate(transformed(domain, f), options).mesh;
   ASSERT_EQ(moved.points.size(), base.points.size()) << c.name << " x " << scale;
   ASSERT_EQ(moved.triangles.size(), base.triangles.size()) << c.name << " x " << scale;
   ASSERT_EQ(moved.segments.size(), base.segments.size()) << c.name << " x " << scale;
@@ -175,21 +176,24 @@ void expect_exact_image(const Case& c, double scale) {
 }
 
 TEST(Invariance, ScalingByAPowerOfTwoGivesTheScaledMesh) {
-  for (const Case& c : kCases) expect_exact_image(c, 0x1p20);
-  // 2^-20 of round_hole is DISABLED_ScalingDownTheRoundHoleByAPowerOfTwo below.
-  expect_exact_image(kCases[1], 0x1p-20);
-  expect_exact_image(kCases[2], 0x1p-20);
+  for (const Case& c : kCases) {
+    for (const double scale : {0x1p20, 0x1p-20}) expect_exact_image(c, scale);
+  }
 }
 
-// Known scale dependence: scaled down by 2^-2, 2^-8, 2^-14, 2^-20, ... (every sixth power of
-// two, never a positive one) the refinement of this domain splits 16 boundary segments instead
-// of 13 and the meshes part (766 nodes against 761; 761 against 759 with improvement and
-// renumbering off). The boundary discretisation and its constrained triangulation are still
-// exact images. With size_from_boundary or boundary_steiner off, or a 20 degree bound, the
-// meshes agree again. Enable when the refinement no longer depends on the unit of length.
-TEST(Invariance, DISABLED_ScalingDownTheRoundHoleByAPowerOfTwo) {
-  expect_exact_image(kCases[0], 0x1p-2);
-  expect_exact_image(kCases[0], 0x1p-20);
+// The size bound of the guaranteed mode, S <= G^2 / 2, takes cube roots of the vertex weights
+// (lengths): cbrt(2^k w) is no exact image of cbrt(w) unless 3 divides k, and the round hole's
+// meshes parted at every k = 1 mod 3 below zero (761 nodes and 13 segment splits against 766 and
+// 16 at 2^-2, 2^-5, ..., 2^-20). Every exponent from -30 to 30 is checked, so all three residues
+// meet the cube root; the weighted criterion of the paper's mode has the same cube roots.
+TEST(Invariance, ScalingByEveryPowerOfTwoGivesTheScaledMesh) {
+  for (int k = -30; k <= 30; ++k) expect_exact_image(kCases[0], std::ldexp(1.0, k));
+  MeshOptions weighted;
+  weighted.refine.mode = RefineMode::kCriterion;
+  weighted.refine.criterion = QualityCriterion::kWeighted;
+  for (int k = -30; k <= 30; k += 7) {
+    for (const Case& c : kCases) expect_exact_image(c, std::ldexp(1.0, k), weighted);
+  }
 }
 
 // The transforms a user meets: coordinates in a national grid far from the origin, and the same
