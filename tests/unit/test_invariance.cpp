@@ -9,6 +9,7 @@
 #include <fstream>
 #include <limits>
 #include <numbers>
+#include <set>
 #include <sstream>
 #include <string>
 #include <variant>
@@ -127,6 +128,20 @@ std::size_t not_counter_clockwise(const Mesh& mesh) {
   return bad;
 }
 
+// A heptagon of irregular radii and angles: no two sides parallel, so no four boundary nodes are
+// cocircular, and its constrained triangulation has no ties for a rounding to break.
+Domain irregular_heptagon() {
+  Domain d;
+  std::vector<VertexId> loop;
+  for (int i = 0; i < 7; ++i) {
+    const double a = 2.0 * std::numbers::pi * i / 7 + 0.3 * std::sin(1.7 * i);
+    const double r = 5.0 + 1.3 * std::cos(2.3 * i);
+    loop.push_back(d.add_vertex({6.0 + r * std::cos(a), 6.0 + r * std::sin(a)}));
+  }
+  close_loop(d, loop, FilledSide::kLeft);
+  return d;
+}
+
 struct Case {
   const char* name;
   Domain (*make)();
@@ -134,7 +149,8 @@ struct Case {
 
 const Case kCases[] = {{"round_hole", square_with_round_hole},
                        {"two_subdomains", two_subdomains_sharing_an_edge},
-                       {"sharp_corner", polygon_with_sharp_corner}};
+                       {"sharp_corner", polygon_with_sharp_corner},
+                       {"heptagon", irregular_heptagon}};
 
 // Every domain above fits in [-3, 13]^2.
 constexpr double kExtent = 16.0;
@@ -199,13 +215,16 @@ TEST(Invariance, ScalingByEveryPowerOfTwoGivesTheScaledMesh) {
 // The transforms a user meets: coordinates in a national grid far from the origin, and the same
 // drawing in metres, micrometres or kilometres. They are not exact in binary: every node the
 // pipeline computes (boundary nodes, curve points, circumcentres) is rounded in the transformed
-// frame. The domains here are full of exact ties that such rounding breaks: the nodes of
+// frame. Three of the domains here are full of exact ties that such rounding breaks: the nodes of
 // opposite sides of a square, of the two sides of the 5 degree tip (at equal distances from it)
 // and of a circle are cocircular in fours, so their Delaunay triangulation is not unique and the
 // exact predicates decide on the rounded coordinates. Scaling by 1e6 or 1e-6 also moves the
 // concentric shells that segments near a domain vertex are split at: they lie at powers of two
-// of the unit of length. The triangulations therefore differ already before refinement (in
-// the triangles, not in the nodes), and the triangle triples cannot be compared. What stays:
+// of the unit of length. Their triangulations therefore differ already before refinement (in
+// the triangles, not in the nodes), and the triangle triples cannot be compared; the heptagon's
+// can, up to refinement. Refinement itself follows thresholds (the angle bound, the size bound,
+// encroachment) that a rounding moves a node across, and then every later decision differs: the
+// heptagon's refined meshes part by up to 3% in their counts. What stays:
 //   - the boundary discretisation, which has no ties: the same nodes up to rounding;
 //   - a valid mesh: every triangle strictly counter-clockwise by the exact test, covering the
 //     same area up to rounding and to which circle segments were split, with the guaranteed
@@ -250,6 +269,42 @@ TEST(Invariance, BoundaryNodesAreTheTransformedOnes) {
       }
       EXPECT_LE(worst, tolerance) << c.name << " " << f.name;
     }
+  }
+}
+
+// Without ties the rounding has nothing to decide: the constrained triangulation of the
+// heptagon is the same, triangle for triangle, in every frame. (Far from the origin, at 1e12, an
+// ulp is 1.2e-4 of the unit: near-ties, not just exact ones, would be at its mercy.)
+TEST(Invariance, TieFreeBoundaryGivesTheSameTriangulationInEveryFrame) {
+  MeshOptions options;
+  options.refine.mode = RefineMode::kNone;
+  options.renumber = RenumberMethod::kNone;
+  const Domain domain = irregular_heptagon();
+  const Mesh base = generate(domain, options).mesh;
+  const auto canonical = [](std::array<VertexId, 3> t) {
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+    return t;
+  };
+  std::set<std::array<VertexId, 3>> base_triangles;
+  for (const auto& t : base.triangles) base_triangles.insert(canonical(t));
+  for (const Similarity& f : kTransforms) {
+    const Mesh moved = generate(transformed(domain, f), options).mesh;
+    ASSERT_EQ(moved.points.size(), base.points.size()) << f.name;
+    ASSERT_EQ(moved.triangles.size(), base.triangles.size()) << f.name;
+    // Input vertices keep their numbers; the boundary nodes are matched to the nearest original.
+    std::vector<VertexId> original(moved.points.size());
+    for (std::size_t v = 0; v < moved.points.size(); ++v) {
+      const Point p = f.invert(moved.points[v]);
+      double best = std::numeric_limits<double>::infinity();
+      for (std::size_t w = 0; w < base.points.size(); ++w) {
+        const double d = std::hypot(p.x - base.points[w].x, p.y - base.points[w].y);
+        if (d < best) best = d, original[v] = static_cast<VertexId>(w);
+      }
+    }
+    std::set<std::array<VertexId, 3>> moved_triangles;
+    for (const auto& t : moved.triangles)
+      moved_triangles.insert(canonical({original[t[0]], original[t[1]], original[t[2]]}));
+    EXPECT_EQ(moved_triangles, base_triangles) << f.name;
   }
 }
 
