@@ -207,7 +207,8 @@ class Refiner {
     const double mean =
         boundary_.segments.empty() ? 1.0 : total / static_cast<double>(boundary_.segments.size());
     for (VertexId v = 0; v < n; ++v) mesh_.set_weight(v, count[v] > 0 ? sum[v] / count[v] : mean);
-    weight_exponent_ = std::ilogb(mean);
+    // A mean that overflowed has no usable exponent: twice ilogb(infinity) overflows an int.
+    weight_exponent_ = std::isfinite(mean) && mean > 0.0 ? std::ilogb(mean) : 0;
   }
 
   void build_area_bounds() {

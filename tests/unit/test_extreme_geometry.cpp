@@ -7,13 +7,12 @@
 // domain came from and the mesh are given to it as well. docs/robustness.md lists the outcomes.
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <map>
 #include <numbers>
-#include <sstream>
 #include <string>
 #include <vector>
 
