@@ -9,6 +9,7 @@
 #include <fstream>
 #include <limits>
 #include <numbers>
+#include <set>
 #include <sstream>
 #include <string>
 #include <variant>
@@ -127,6 +128,20 @@ std::size_t not_counter_clockwise(const Mesh& mesh) {
   return bad;
 }
 
+// A heptagon of irregular radii and angles: no two sides parallel, so no four boundary nodes are
+// cocircular, and its constrained triangulation has no ties for a rounding to break.
+Domain irregular_heptagon() {
+  Domain d;
+  std::vector<VertexId> loop;
+  for (int i = 0; i < 7; ++i) {
+    const double a = 2.0 * std::numbers::pi * i / 7 + 0.3 * std::sin(1.7 * i);
+    const double r = 5.0 + 1.3 * std::cos(2.3 * i);
+    loop.push_back(d.add_vertex({6.0 + r * std::cos(a), 6.0 + r * std::sin(a)}));
+  }
+  close_loop(d, loop, FilledSide::kLeft);
+  return d;
+}
+
 struct Case {
   const char* name;
   Domain (*make)();
@@ -134,7 +149,8 @@ struct Case {
 
 const Case kCases[] = {{"round_hole", square_with_round_hole},
                        {"two_subdomains", two_subdomains_sharing_an_edge},
-                       {"sharp_corner", polygon_with_sharp_corner}};
+                       {"sharp_corner", polygon_with_sharp_corner},
+                       {"heptagon", irregular_heptagon}};
 
 // Every domain above fits in [-3, 13]^2.
 constexpr double kExtent = 16.0;
@@ -151,13 +167,14 @@ double position_tolerance(const Similarity& f) {
 // Scaling by a power of two changes only the exponents: every sum, product, quotient and square
 // root of coordinates is the exact image of the original one, and so is every exact predicate's
 // decision. The mesh must come out bit for bit the same, scaled. A constant with a length unit
-// anywhere in the pipeline (an absolute tolerance, a size bound not derived from the domain)
+// anywhere in the pipeline (an absolute tolerance, a size bound not derived from the domain), or
+// a function whose rounding depends on the exponent of its argument (a cube root of a length),
 // makes this fail.
-void expect_exact_image(const Case& c, double scale) {
+void expect_exact_image(const Case& c, double scale, const MeshOptions& options = {}) {
   const Similarity f{"", scale, {}};
   const Domain domain = c.make();
-  const Mesh base = generate(domain).mesh;
-  const Mesh moved = generate(transformed(domain, f)).mesh;
+  const Mesh base = generate(domain, options).mesh;
+  const Mesh moved = generate(transformed(domain, f), options).mesh;
   ASSERT_EQ(moved.points.size(), base.points.size()) << c.name << " x " << scale;
   ASSERT_EQ(moved.triangles.size(), base.triangles.size()) << c.name << " x " << scale;
   ASSERT_EQ(moved.segments.size(), base.segments.size()) << c.name << " x " << scale;
@@ -175,33 +192,39 @@ void expect_exact_image(const Case& c, double scale) {
 }
 
 TEST(Invariance, ScalingByAPowerOfTwoGivesTheScaledMesh) {
-  for (const Case& c : kCases) expect_exact_image(c, 0x1p20);
-  // 2^-20 of round_hole is DISABLED_ScalingDownTheRoundHoleByAPowerOfTwo below.
-  expect_exact_image(kCases[1], 0x1p-20);
-  expect_exact_image(kCases[2], 0x1p-20);
+  for (const Case& c : kCases) {
+    for (const double scale : {0x1p20, 0x1p-20}) expect_exact_image(c, scale);
+  }
 }
 
-// Known scale dependence: scaled down by 2^-2, 2^-8, 2^-14, 2^-20, ... (every sixth power of
-// two, never a positive one) the refinement of this domain splits 16 boundary segments instead
-// of 13 and the meshes part (766 nodes against 761; 761 against 759 with improvement and
-// renumbering off). The boundary discretisation and its constrained triangulation are still
-// exact images. With size_from_boundary or boundary_steiner off, or a 20 degree bound, the
-// meshes agree again. Enable when the refinement no longer depends on the unit of length.
-TEST(Invariance, DISABLED_ScalingDownTheRoundHoleByAPowerOfTwo) {
-  expect_exact_image(kCases[0], 0x1p-2);
-  expect_exact_image(kCases[0], 0x1p-20);
+// The size bound of the guaranteed mode, S <= G^2 / 2, takes cube roots of the vertex weights
+// (lengths): cbrt(2^k w) is no exact image of cbrt(w) unless 3 divides k, and the round hole's
+// meshes parted at every k = 1 mod 3 below zero (761 nodes and 13 segment splits against 766 and
+// 16 at 2^-2, 2^-5, ..., 2^-20). Every exponent from -30 to 30 is checked, so all three residues
+// meet the cube root; the weighted criterion of the paper's mode has the same cube roots.
+TEST(Invariance, ScalingByEveryPowerOfTwoGivesTheScaledMesh) {
+  for (int k = -30; k <= 30; ++k) expect_exact_image(kCases[0], std::ldexp(1.0, k));
+  MeshOptions weighted;
+  weighted.refine.mode = RefineMode::kCriterion;
+  weighted.refine.criterion = QualityCriterion::kWeighted;
+  for (int k = -30; k <= 30; k += 7) {
+    for (const Case& c : kCases) expect_exact_image(c, std::ldexp(1.0, k), weighted);
+  }
 }
 
 // The transforms a user meets: coordinates in a national grid far from the origin, and the same
 // drawing in metres, micrometres or kilometres. They are not exact in binary: every node the
 // pipeline computes (boundary nodes, curve points, circumcentres) is rounded in the transformed
-// frame. The domains here are full of exact ties that such rounding breaks: the nodes of
+// frame. Three of the domains here are full of exact ties that such rounding breaks: the nodes of
 // opposite sides of a square, of the two sides of the 5 degree tip (at equal distances from it)
 // and of a circle are cocircular in fours, so their Delaunay triangulation is not unique and the
 // exact predicates decide on the rounded coordinates. Scaling by 1e6 or 1e-6 also moves the
 // concentric shells that segments near a domain vertex are split at: they lie at powers of two
-// of the unit of length. The triangulations therefore differ already before refinement (in
-// the triangles, not in the nodes), and the triangle triples cannot be compared. What stays:
+// of the unit of length. Their triangulations therefore differ already before refinement (in
+// the triangles, not in the nodes), and the triangle triples cannot be compared; the heptagon's
+// can, up to refinement. Refinement itself follows thresholds (the angle bound, the size bound,
+// encroachment) that a rounding moves a node across, and then every later decision differs: the
+// heptagon's refined meshes part by up to 3% in their counts. What stays:
 //   - the boundary discretisation, which has no ties: the same nodes up to rounding;
 //   - a valid mesh: every triangle strictly counter-clockwise by the exact test, covering the
 //     same area up to rounding and to which circle segments were split, with the guaranteed
@@ -246,6 +269,42 @@ TEST(Invariance, BoundaryNodesAreTheTransformedOnes) {
       }
       EXPECT_LE(worst, tolerance) << c.name << " " << f.name;
     }
+  }
+}
+
+// Without ties the rounding has nothing to decide: the constrained triangulation of the
+// heptagon is the same, triangle for triangle, in every frame. (Far from the origin, at 1e12, an
+// ulp is 1.2e-4 of the unit: near-ties, not just exact ones, would be at its mercy.)
+TEST(Invariance, TieFreeBoundaryGivesTheSameTriangulationInEveryFrame) {
+  MeshOptions options;
+  options.refine.mode = RefineMode::kNone;
+  options.renumber = RenumberMethod::kNone;
+  const Domain domain = irregular_heptagon();
+  const Mesh base = generate(domain, options).mesh;
+  const auto canonical = [](std::array<VertexId, 3> t) {
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+    return t;
+  };
+  std::set<std::array<VertexId, 3>> base_triangles;
+  for (const auto& t : base.triangles) base_triangles.insert(canonical(t));
+  for (const Similarity& f : kTransforms) {
+    const Mesh moved = generate(transformed(domain, f), options).mesh;
+    ASSERT_EQ(moved.points.size(), base.points.size()) << f.name;
+    ASSERT_EQ(moved.triangles.size(), base.triangles.size()) << f.name;
+    // Input vertices keep their numbers; the boundary nodes are matched to the nearest original.
+    std::vector<VertexId> original(moved.points.size());
+    for (std::size_t v = 0; v < moved.points.size(); ++v) {
+      const Point p = f.invert(moved.points[v]);
+      double best = std::numeric_limits<double>::infinity();
+      for (std::size_t w = 0; w < base.points.size(); ++w) {
+        const double d = std::hypot(p.x - base.points[w].x, p.y - base.points[w].y);
+        if (d < best) best = d, original[v] = static_cast<VertexId>(w);
+      }
+    }
+    std::set<std::array<VertexId, 3>> moved_triangles;
+    for (const auto& t : moved.triangles)
+      moved_triangles.insert(canonical({original[t[0]], original[t[1]], original[t[2]]}));
+    EXPECT_EQ(moved_triangles, base_triangles) << f.name;
   }
 }
 
