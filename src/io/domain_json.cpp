@@ -54,16 +54,157 @@ std::string type_of(const Json& j) {
   }
 }
 
-std::string line_and_column(std::string_view text, std::size_t byte) {
-  // nlohmann counts the characters read, so the offending one is the last of them.
-  const std::size_t index = std::min(byte == 0 ? 0 : byte - 1, text.size());
-  const std::string_view before = text.substr(0, index);
+// "LINE:COLUMN" of the byte at `offset` (0-based).
+std::string position_of(std::string_view text, std::size_t offset) {
+  const std::string_view before = text.substr(0, std::min(offset, text.size()));
   const std::size_t line =
       1 + static_cast<std::size_t>(std::count(before.begin(), before.end(), '\n'));
   const std::size_t line_start = before.rfind('\n');
-  const std::size_t column = line_start == std::string_view::npos ? index + 1 : index - line_start;
+  const std::size_t column =
+      line_start == std::string_view::npos ? before.size() + 1 : before.size() - line_start;
   return std::to_string(line) + ":" + std::to_string(column);
 }
+
+// Finds where a value starts in text that nlohmann has accepted, so that the reader's
+// complaints about values get a line and column besides their JSON path. It runs only on
+// failure and, since the text is known to be valid JSON, skips values by quotes and brackets
+// alone.
+class ValueLocator {
+ public:
+  explicit ValueLocator(std::string_view text) : text_(text) {}
+
+  // The offset of the value at a reader path ("edges[3].control_points[1]", "version"; "the
+  // document" is the whole text), or of the innermost enclosing value the text holds.
+  std::size_t value_at(std::string_view path) {
+    pos_ = text_.starts_with("\xEF\xBB\xBF") ? 3 : 0;
+    skip_space();
+    if (path == "the document") return pos_;
+    std::size_t i = 0;
+    while (i < path.size()) {
+      if (path[i] == '[') {
+        const std::size_t close = path.find(']', i);
+        std::size_t index = 0;
+        for (std::size_t k = i + 1; k < close; ++k) {
+          index = index * 10 + static_cast<std::size_t>(path[k] - '0');
+        }
+        if (!enter_index(index)) break;
+        i = close + 1;
+      } else {
+        if (path[i] == '.') ++i;
+        const std::size_t end = std::min(path.find_first_of(".[", i), path.size());
+        if (!enter_key(path.substr(i, end - i))) break;
+        i = end;
+      }
+    }
+    return pos_;
+  }
+
+  // The offset of the first number written as `literal` outside strings.
+  std::size_t number_at(std::string_view literal) {
+    for (pos_ = 0; pos_ < text_.size();) {
+      const char c = text_[pos_];
+      if (c == '"') {
+        skip_string();
+      } else if (c == '-' || (c >= '0' && c <= '9')) {
+        const std::size_t start = pos_;
+        skip_scalar();
+        if (text_.substr(start, pos_ - start) == literal) return start;
+      } else {
+        ++pos_;
+      }
+    }
+    return 0;
+  }
+
+ private:
+  void skip_space() {
+    while (pos_ < text_.size() && (text_[pos_] == ' ' || text_[pos_] == '\t' ||
+                                   text_[pos_] == '\n' || text_[pos_] == '\r')) {
+      ++pos_;
+    }
+  }
+  void skip_string() {
+    for (++pos_; pos_ < text_.size();) {
+      const char c = text_[pos_++];
+      if (c == '\\') {
+        ++pos_;
+      } else if (c == '"') {
+        return;
+      }
+    }
+  }
+  void skip_scalar() {
+    while (pos_ < text_.size() &&
+           std::string_view(",]} \t\r\n").find(text_[pos_]) == std::string_view::npos) {
+      ++pos_;
+    }
+  }
+  // Iterative, so that deeply nested documents need no deep stack.
+  void skip_value() {
+    if (pos_ >= text_.size()) return;
+    if (text_[pos_] == '"') return skip_string();
+    if (text_[pos_] != '[' && text_[pos_] != '{') return skip_scalar();
+    std::size_t depth = 0;
+    while (pos_ < text_.size()) {
+      const char c = text_[pos_];
+      if (c == '"') {
+        skip_string();
+        continue;
+      }
+      ++pos_;
+      if (c == '[' || c == '{') {
+        ++depth;
+      } else if ((c == ']' || c == '}') && --depth == 0) {
+        return;
+      }
+    }
+  }
+  void skip_separator() {
+    skip_space();
+    if (pos_ < text_.size() && (text_[pos_] == ',' || text_[pos_] == ':')) ++pos_;
+    skip_space();
+  }
+  bool at(char c) const { return pos_ < text_.size() && text_[pos_] == c; }
+
+  bool enter_index(std::size_t index) {
+    if (!at('[')) return false;
+    const std::size_t start = pos_;
+    ++pos_;
+    skip_space();
+    for (std::size_t k = 0; k < index && !at(']'); ++k) {
+      skip_value();
+      skip_separator();
+    }
+    if (at(']') || pos_ >= text_.size()) {
+      pos_ = start;
+      return false;
+    }
+    return true;
+  }
+
+  // nlohmann keeps the last of repeated keys, so the last match is the value it read.
+  bool enter_key(std::string_view key) {
+    if (!at('{')) return false;
+    const std::size_t start = pos_;
+    std::size_t found = std::string_view::npos;
+    ++pos_;
+    skip_space();
+    while (at('"')) {
+      const std::size_t name = pos_ + 1;
+      skip_string();
+      const std::string_view text = text_.substr(name, pos_ - 1 - name);
+      skip_separator();
+      if (text == key) found = pos_;
+      skip_value();
+      skip_separator();
+    }
+    pos_ = found == std::string_view::npos ? start : found;
+    return found != std::string_view::npos;
+  }
+
+  std::string_view text_;
+  std::size_t pos_ = 0;
+};
 
 // nlohmann's explanation without its "[json.exception.<kind>] " tag and, for syntax errors, its
 // own "parse error at line L, column C: " prefix (it counts columns differently).
@@ -80,7 +221,7 @@ std::string explanation(const std::string& what) {
 
 class Reader {
  public:
-  explicit Reader(std::string_view source) : source_(source) {}
+  Reader(std::string_view text, std::string_view source) : text_(text), source_(source) {}
 
   Domain read(const Json& root) {
     const std::string top = "the document";
@@ -98,7 +239,9 @@ class Reader {
 
  private:
   [[noreturn]] void fail(const std::string& path, const std::string& message) const {
-    throw Error(ErrorCode::kParse, std::string(source_) + ": " + path + ": " + message);
+    const std::size_t offset = ValueLocator(text_).value_at(path);
+    throw Error(ErrorCode::kParse, std::string(source_) + ":" + position_of(text_, offset) + ": " +
+                                       path + ": " + message);
   }
 
   void expect_object(const Json& j, const std::string& path) const {
@@ -424,6 +567,7 @@ class Reader {
     }
   }
 
+  std::string_view text_;
   std::string_view source_;
   Domain domain_;
   std::map<std::string, std::size_t> names_;
@@ -538,12 +682,25 @@ Domain parse_domain_json(std::string_view text, std::string_view source_name) {
   try {
     root = Json::parse(text.begin(), text.end());
   } catch (const Json::parse_error& e) {
-    throw Error(ErrorCode::kParse, std::string(source_name) + ":" + line_and_column(text, e.byte) +
-                                       ": " + explanation(e.what()));
+    // nlohmann counts the characters read, so the offending one is the last of them.
+    throw Error(ErrorCode::kParse, std::string(source_name) + ":" +
+                                       position_of(text, e.byte == 0 ? 0 : e.byte - 1) + ": " +
+                                       explanation(e.what()));
+  } catch (const Json::out_of_range& e) {
+    // A number beyond the range of a double; nlohmann quotes it but gives no position.
+    const std::string what = explanation(e.what());
+    const std::size_t open = what.find('\'');
+    const std::size_t close = open == std::string::npos ? open : what.find('\'', open + 1);
+    const std::size_t offset = close == std::string::npos
+                                   ? 0
+                                   : ValueLocator(text).number_at(
+                                         std::string_view(what).substr(open + 1, close - open - 1));
+    throw Error(ErrorCode::kParse,
+                std::string(source_name) + ":" + position_of(text, offset) + ": " + what);
   } catch (const Json::exception& e) {
     throw Error(ErrorCode::kParse, std::string(source_name) + ": " + explanation(e.what()));
   }
-  return Reader(source_name).read(root);
+  return Reader(text, source_name).read(root);
 }
 
 Domain read_domain_json(const std::filesystem::path& path) {

@@ -146,7 +146,9 @@ TEST(DomainJson, SyntaxErrorsGiveLineAndColumn) {
             std::string::npos);
   EXPECT_NE(parse_error("{\"vertices\": [[0, 0]").find("bad.json:1:21: "), std::string::npos);
   EXPECT_NE(parse_error("").find("bad.json:1:1: "), std::string::npos);
-  EXPECT_NE(parse_error("{\"vertices\": [[1e400, 0]]}").find("bad.json: "), std::string::npos);
+  EXPECT_NE(parse_error("{\"vertices\": [[0, 0],\n [1e400, 0]]}")
+                .find("bad.json:2:3: number overflow parsing '1e400'"),
+            std::string::npos);
 }
 
 TEST(DomainJson, BadValuesNameTheirPath) {
@@ -154,8 +156,8 @@ TEST(DomainJson, BadValuesNameTheirPath) {
   const auto edges = [&](const std::string& list) { return edges_prefix + list + "]}"; };
   EXPECT_NE(parse_error(edges(R"({"vertices": [0, 1]}, {"vertices": [1, 2], "type": "bspline",
       "control_points": [[1, 0], [1, 0.5], [2, 1], "oops"]})"))
-                .find("bad.json: edges[1].control_points[3]: expected a point [x, y], got a "
-                      "string"),
+                .find("bad.json:2:52: edges[1].control_points[3]: expected a point [x, y], got "
+                      "a string"),
             std::string::npos);
   EXPECT_NE(parse_error(edges(R"({"vertices": [0, 1]}, {"vertices": [1, 7]})"))
                 .find("edges[1].vertices[1]: vertex 7 does not exist (there are 3 vertices"),
@@ -194,7 +196,7 @@ TEST(DomainJson, BadValuesNameTheirPath) {
 }
 
 TEST(DomainJson, BadDocumentsNameTheirPath) {
-  EXPECT_NE(parse_error("[]").find("bad.json: the document: expected an object, got an array"),
+  EXPECT_NE(parse_error("[]").find("bad.json:1:1: the document: expected an object, got an array"),
             std::string::npos);
   EXPECT_NE(parse_error("{}").find("the document: missing key \"vertices\""), std::string::npos);
   EXPECT_NE(parse_error(R"({"version": 2, "vertices": []})").find("version: this reader knows"),
