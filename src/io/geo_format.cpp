@@ -445,6 +445,22 @@ void DomainBuilder::add_regions() {
 
 GeoDomain parse_geo(std::string_view text, std::string_view source_name) {
   const GeoModel model = geo::interpret_geo(text, source_name);
+  if (model.curves.empty()) {
+    // Gmsh runs such a script without complaint, but it bounds nothing: every later stage would
+    // fail on the empty domain without saying which file was empty.
+    geo::SourcePosition end;
+    for (const char c : text) {
+      if (c == '\n') {
+        ++end.line;
+        end.column = 1;
+      } else {
+        ++end.column;
+      }
+    }
+    throw Error(ErrorCode::kParse, geo::location(source_name, end) +
+                                       "unexpected end of file: the script defines no curves, so "
+                                       "there is no domain to mesh");
+  }
   return DomainBuilder(model, source_name).build();
 }
 
