@@ -896,8 +896,9 @@ void read_nodes_v41(MshCursor& cursor, MshContents& contents) {
     }
   }
   if (nodes.size() != count) {
-    cursor.fail_at_last("the header announces " + std::to_string(count) + " nodes, but its " +
-                        std::to_string(blocks) + " blocks hold " + std::to_string(nodes.size()));
+    cursor.fail_at(count_at, "the header announces " + std::to_string(count) + " nodes, but its " +
+                                 std::to_string(blocks) + " blocks hold " +
+                                 std::to_string(nodes.size()));
   }
   cursor.end_binary();
   cursor.expect_word("$EndNodes");
@@ -1017,8 +1018,9 @@ void read_elements_v41(MshCursor& cursor, MshContents& contents) {
     read += in_block;
   }
   if (read != count) {
-    cursor.fail_at_last("the header announces " + std::to_string(count) + " elements, but its " +
-                        std::to_string(blocks) + " blocks hold " + std::to_string(read));
+    cursor.fail_at(count_at, "the header announces " + std::to_string(count) +
+                                 " elements, but its " + std::to_string(blocks) + " blocks hold " +
+                                 std::to_string(read));
   }
   cursor.end_binary();
   cursor.expect_word("$EndElements");
@@ -1147,9 +1149,24 @@ class GroupResolver {
   int last_value_ = 0;
 };
 
+// Element tags are unique across element types, so a triangle and a line may not share one.
+void check_tags_distinct(const MshContents& contents, const MshCursor& cursor) {
+  const auto& triangles = contents.triangles;
+  const auto& lines = contents.lines;
+  for (std::size_t t = 0, l = 0; t < triangles.size() && l < lines.size();) {
+    if (triangles[t].tag == lines[l].tag) {
+      cursor.fail_at(std::max(triangles[t].offset, lines[l].offset),
+                     "element " + std::to_string(lines[l].tag) +
+                         " is listed twice (as a triangle and as a line)");
+    }
+    triangles[t].tag < lines[l].tag ? ++t : ++l;
+  }
+}
+
 Mesh assemble(MshContents& contents, const MshCursor& cursor, std::string_view source) {
   sort_by_tag(contents.triangles, cursor);
   sort_by_tag(contents.lines, cursor);
+  check_tags_distinct(contents, cursor);
   Mesh mesh;
   mesh.points = contents.nodes.points();
   mesh.triangles.reserve(contents.triangles.size());
