@@ -29,6 +29,7 @@
 #include "io/mesh_neighbors.hpp"
 #include "io/text_scanner.hpp"
 #include "planemesh/error.hpp"
+#include "planemesh/predicates.hpp"
 
 namespace planemesh::io {
 
@@ -924,11 +925,19 @@ EleFile parse_ele(std::string_view text, std::string_view source_name, std::size
     }
     ele.triangles.push_back(corners);
     if (ele.nodes_per_triangle == 6) {
-      std::array<VertexId, 3> midpoints{};
+      std::array<VertexId, 6> nodes{corners[0], corners[1], corners[2]};
       for (std::size_t k = 0; k < 3; ++k) {
-        midpoints[k] = read_vertex_reference(scanner, {kMidpoint[k], "triangle", number}, vertices);
+        nodes[3 + k] = read_vertex_reference(scanner, {kMidpoint[k], "triangle", number}, vertices);
       }
-      ele.midpoints.push_back(midpoints);
+      for (std::size_t j = 0; j < 6; ++j) {
+        for (std::size_t k = std::max<std::size_t>(j + 1, 3); k < 6; ++k) {
+          if (nodes[j] != nodes[k]) continue;
+          scanner.fail_at_record("triangle " + std::to_string(number) + " repeats vertex " +
+                                 std::to_string(std::int64_t{nodes[j]} + vertex_first_index) +
+                                 " among its six nodes");
+        }
+      }
+      ele.midpoints.push_back({nodes[3], nodes[4], nodes[5]});
     }
     for (std::size_t a = 0; a < attributes; ++a) {
       ele.attributes.push_back(scanner.read_real({"attribute", "triangle", number}));
@@ -1047,6 +1056,17 @@ Mesh read_triangle_mesh(const std::filesystem::path& path) {
     }
   }
 
+  // Triangle writes counter-clockwise triangles; other programs' files may not, and every
+  // measure of the mesh assumes it. Swapping corners 1 and 2 swaps the edges opposite them.
+  for (std::size_t t = 0; t < ele.triangles.size(); ++t) {
+    auto& corners = ele.triangles[t];
+    if (orient2d(nodes.points[corners[0]], nodes.points[corners[1]], nodes.points[corners[2]]) !=
+        Sign::kNegative) {
+      continue;
+    }
+    std::swap(corners[1], corners[2]);
+    if (ele.nodes_per_triangle == 6) std::swap(ele.midpoints[t][1], ele.midpoints[t][2]);
+  }
   mesh.neighbors = detail::compute_neighbors(ele.triangles, nodes.points.size(),
                                              numbered_from(source_of(ele_path), ele.first_index));
   if (ele.attribute_count > 0) {

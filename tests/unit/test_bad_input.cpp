@@ -14,6 +14,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
+#include <filesystem>
+#include <fstream>
 #include <functional>
 #include <limits>
 #include <new>
@@ -26,6 +28,8 @@
 #include "planemesh/io/domain_readers.hpp"
 #include "planemesh/io/gmsh_format.hpp"
 #include "planemesh/io/triangle_format.hpp"
+#include "planemesh/predicates.hpp"
+#include "support/test_support.hpp"
 
 namespace {
 
@@ -105,6 +109,10 @@ Footprint footprint_of_refusal(const std::function<void()>& parse) {
 }
 
 constexpr std::size_t kSmallAllocation = std::size_t{1} << 20;
+
+void write_text(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
 
 // ---------------------------------------------------------------------------------------------
 // Triangle .node
@@ -275,6 +283,12 @@ TEST(BadInput, EleFiles) {
       {"6-node midpoint out of range",
        "1 6 0\n1 1 2 3 4 1 9\n",
        {"in.ele:2:13:", "sixth node of triangle 1 is 9"}},
+      {"6-node midpoint on a corner",
+       "1 6 0\n1 1 2 3 4 1 2\n",
+       {"in.ele:2:1:", "triangle 1 repeats vertex 1 among its six nodes"}},
+      {"6-node midpoints repeated",
+       "1 6 0\n1 1 2 3 4 4 4\n",
+       {"in.ele:2:1:", "triangle 1 repeats vertex 4 among its six nodes"}},
       {"attribute nan", "1 3 1\n1 1 2 3 nan\n", {"in.ele:2:9:", "attribute of triangle 1"}},
       {"attribute missing", "1 3 1\n1 1 2 3\n", {"in.ele:2:", "attribute of triangle 1"}},
       {"word", "1 3 0\n1 1 two 3\n", {"in.ele:2:5:", "second corner of triangle 1", "'two'"}},
@@ -315,6 +329,26 @@ TEST(BadInput, EdgeFiles) {
   const std::size_t run = expect_rejected(
       cases, [](const std::string& text) { io::parse_edge(text, "in.edge", 4, 1); });
   RecordProperty("cases", static_cast<int>(run));
+}
+
+// Triangle's files list triangles counter-clockwise; a clockwise one from another program is
+// turned, as the .msh reader does, rather than measured with a negative area.
+TEST(BadInput, ClockwiseEleTrianglesAreTurned) {
+  const auto dir = testing::scratch_dir("bad-input-clockwise");
+  write_text(dir / "m.ele", "2 6 0\n1 1 3 2 5 6 7\n2 1 4 3 8 9 10\n");
+  write_text(dir / "m.node",
+             "10 2 0 0\n1 0 0\n2 1 0\n3 1 1\n4 0 1\n5 1 0.5\n6 0.5 0\n"
+             "7 0.5 0.5\n8 0.5 1\n9 0.5 0.5\n10 0 0.5\n");
+  const Mesh mesh = io::read_triangle_mesh(dir / "m.ele");
+  ASSERT_EQ(mesh.triangles.size(), 2u);
+  for (const auto& t : mesh.triangles) {
+    EXPECT_EQ(orient2d(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]), Sign::kPositive);
+  }
+  EXPECT_EQ(mesh.triangles[0], (std::array<VertexId, 3>{0, 1, 2}));
+  // Each mid-side node stays on the edge opposite its corner.
+  ASSERT_EQ(mesh.midside_nodes.size(), 2u);
+  EXPECT_EQ(mesh.midside_nodes[0], (std::array<VertexId, 3>{4, 6, 5}));
+  std::filesystem::remove_all(dir);
 }
 
 TEST(BadInput, TriangleHugeCountsFailFastWithoutAllocating) {

@@ -144,10 +144,12 @@ EdgeFile parse_edge(std::string_view text, std::string_view source_name, std::si
 // domain and is not used), otherwise from the edges of NAME.edge with a nonzero marker, and are
 // empty when neither exists. The first attribute of the .ele file becomes the triangle regions
 // when every value of it is an integer (the Mesh has no place for real-valued triangle
-// attributes). Neighbours are computed; an edge shared by more than two triangles, or by two
-// triangles that run along it in the same direction, is an Error(kInvalidInput). 6-node triangles
-// make a second-order mesh (mesh.hpp) when every segment is an edge of them, and otherwise their
-// midpoint nodes stay vertices of the mesh in no triangle.
+// attributes). Clockwise triangles (exact orientation test) are turned counter-clockwise, as
+// the .msh reader does. Neighbours are computed; an edge shared by more than two triangles, or by
+// two triangles that run along it in the same direction, is an Error(kInvalidInput). 6-node
+// triangles, whose six nodes must be distinct, make a second-order mesh (mesh.hpp) when every
+// segment is an edge of them, and otherwise their midpoint nodes stay vertices of the mesh in no
+// triangle.
 Mesh read_triangle_mesh(const std::filesystem::path& path);
 
 // The text of Triangle files for `mesh`, items numbered from `first_index` (0 or 1). A mesh
