@@ -10,7 +10,8 @@
 namespace planemesh {
 
 enum class ErrorCode {
-  kParse,          // a file could not be read: the message gives file, line and column
+  kParse,          // an input file could not be read: missing, unreadable or malformed (then
+                   // the message gives file, line and column)
   kInvalidInput,   // input values out of range (NaN, non-positive weight, bad option value)
   kInvalidDomain,  // the domain breaks the rules of a planar domain (crossing edges, ...)
   kDegenerate,     // input without a 2-D answer (all points collinear, fewer than 3 points)

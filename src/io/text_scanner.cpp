@@ -24,9 +24,11 @@ bool is_space(char c) {
   return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
 }
 
+// An input that cannot be read is the input's problem like a malformed one (kParse, exit code 1
+// of the tool), not an output that could not be written (kIo).
 [[noreturn]] void fail_io(const std::filesystem::path& path, const char* action, int error) {
-  throw Error(ErrorCode::kIo, "cannot " + std::string(action) + " " + path.string() + ": " +
-                                  std::generic_category().message(error));
+  throw Error(ErrorCode::kParse, "cannot " + std::string(action) + " " + path.string() + ": " +
+                                     std::generic_category().message(error));
 }
 
 class FileDescriptor {

@@ -53,7 +53,7 @@ class FileText {
   std::size_t size_ = 0;
 };
 
-// Reads the whole file. Throws Error(kIo) naming the file and the system's reason.
+// Reads the whole file. Throws Error(kParse) naming the file and the system's reason.
 FileText read_file(const std::filesystem::path& path);
 
 // The name a field goes by in messages: "<field>" or "<field> of <item> <number>", e.g.

@@ -78,7 +78,7 @@ TEST(DomainJson, FilesRoundTrip) {
     (void)io::read_domain_json(folder / "missing.json");
     FAIL() << "a missing file was read";
   } catch (const Error& e) {
-    EXPECT_EQ(e.code(), ErrorCode::kIo);
+    EXPECT_EQ(e.code(), ErrorCode::kParse);
   }
 }
 

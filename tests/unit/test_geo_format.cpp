@@ -882,7 +882,7 @@ TEST(GeoErrors, FilesThatCannotBeRead) {
     read_geo(testing::source_dir() / "tests" / "data" / "no_such_file.geo");
     FAIL() << "no error";
   } catch (const Error& error) {
-    EXPECT_EQ(error.code(), ErrorCode::kIo);
+    EXPECT_EQ(error.code(), ErrorCode::kParse);
   }
 }
 

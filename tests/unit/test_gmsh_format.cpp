@@ -416,7 +416,7 @@ TEST(GmshFormat, WritesAndReadsFiles) {
   write_gmsh(dir / "m.msh", mesh, {GmshVersion::k22, true});
   const Mesh read = read_gmsh(dir / "m.msh");
   EXPECT_EQ(read.triangles, mesh.triangles);
-  EXPECT_THAT(error_of([&] { read_gmsh(dir / "missing.msh"); }, ErrorCode::kIo),
+  EXPECT_THAT(error_of([&] { read_gmsh(dir / "missing.msh"); }, ErrorCode::kParse),
               HasSubstr("missing.msh"));
   std::filesystem::remove_all(dir);
 }

@@ -151,7 +151,7 @@ TEST(PolyDomain, ReaderErrorsAreTheFileReadersErrors) {
     read_poly_domain(testing::source_dir() / "tests" / "data" / "no_such_file.poly");
     FAIL() << "no error";
   } catch (const Error& error) {
-    EXPECT_EQ(error.code(), ErrorCode::kIo);
+    EXPECT_EQ(error.code(), ErrorCode::kParse);
   }
   try {
     poly_domain("3 2 0 0\n1 0 0\n2 1 0\n3 0 1\n1 0\n1 1 9\n0\n");

@@ -755,13 +755,13 @@ TEST(Files, FailedWritesLeaveNoPartialFile) {
 }
 
 TEST(Files, ReadErrorsNameTheFile) {
-  EXPECT_THAT(error_of([] { read_node("/nonexistent-folder/x.node"); }, ErrorCode::kIo),
+  EXPECT_THAT(error_of([] { read_node("/nonexistent-folder/x.node"); }, ErrorCode::kParse),
               HasSubstr("cannot open /nonexistent-folder/x.node"));
   const auto dir = testing::scratch_dir("triangle-format-read");
   write_text(dir / "bad.node", "1 2 0 0\n1 0 x\n");
   EXPECT_THAT(error_of([&] { read_node(dir / "bad.node"); }),
               HasSubstr((dir / "bad.node").string() + ":2:5: expected the y coordinate"));
-  EXPECT_THAT(error_of([&] { read_node(dir); }, ErrorCode::kIo), HasSubstr("cannot read"));
+  EXPECT_THAT(error_of([&] { read_node(dir); }, ErrorCode::kParse), HasSubstr("cannot read"));
   std::filesystem::remove_all(dir);
 }
 
@@ -852,7 +852,7 @@ TEST(ReadTriangleMesh, InconsistentTriangles) {
   EXPECT_THAT(error_of([&] { read_triangle_mesh(dir / "m"); }),
               HasSubstr("m.ele:2:7: third corner of triangle 1 is 6, out of range"));
   std::filesystem::remove(dir / "m.ele");
-  EXPECT_THAT(error_of([&] { read_triangle_mesh(dir / "m"); }, ErrorCode::kIo), HasSubstr("m.ele"));
+  EXPECT_THAT(error_of([&] { read_triangle_mesh(dir / "m"); }), HasSubstr("m.ele"));
   std::filesystem::remove_all(dir);
 }
 

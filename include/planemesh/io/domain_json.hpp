@@ -24,7 +24,7 @@ namespace planemesh::io {
 // Parses the text of a domain file; `source_name` prefixes messages.
 Domain parse_domain_json(std::string_view text, std::string_view source_name);
 
-// Reads a domain file. Throws Error(kIo) when it cannot be read.
+// Reads a domain file. Throws Error(kParse) when it cannot be opened or read.
 Domain read_domain_json(const std::filesystem::path& path);
 
 // The canonical JSON text of a domain. Throws Error(kInvalidInput) for numbers JSON cannot hold

@@ -118,7 +118,7 @@ struct GeoDomain {
 // Runs the text of a .geo script; `source_name` prefixes messages.
 GeoDomain parse_geo(std::string_view text, std::string_view source_name);
 
-// Reads and runs a .geo file. Throws Error(kIo) when it cannot be read.
+// Reads and runs a .geo file. Throws Error(kParse) when it cannot be opened or read.
 GeoDomain read_geo(const std::filesystem::path& path);
 
 }  // namespace planemesh::io

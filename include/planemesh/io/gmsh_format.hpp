@@ -41,8 +41,8 @@
 // other sections ($Comments, $NodeData, $Periodic, ...) are skipped.
 //
 // Failures are Error(kParse) whose message names the file and the place: "FILE:LINE:COLUMN: "
-// in text, "FILE: byte offset N: " inside binary data. Files that cannot be opened or written
-// raise Error(kIo).
+// in text, "FILE: byte offset N: " inside binary data; a file that cannot be opened is an
+// Error(kParse) too. Files that cannot be written raise Error(kIo).
 #pragma once
 
 #include <filesystem>

@@ -12,8 +12,8 @@
 // whose message starts with "FILE:LINE:COLUMN: " and says what was expected and what was found
 // (truncated file, wrong counts, vertex references out of range, duplicate or missing item
 // numbers, non-numeric fields, NaN or infinite numbers, dimension other than 2, a count that the
-// rest of the file could not possibly hold, which is refused before any allocation). Files that
-// cannot be opened or written raise Error(ErrorCode::kIo).
+// rest of the file could not possibly hold, which is refused before any allocation); so is a
+// file that cannot be opened. Files that cannot be written raise Error(ErrorCode::kIo).
 //
 // Writers produce files in the same formats, numbers in the shortest form that reads back to the
 // same double (so a write/read round trip keeps every bit), and replace the target only once the
