@@ -12,8 +12,8 @@
 // whose message starts with "FILE:LINE:COLUMN: " and says what was expected and what was found
 // (truncated file, wrong counts, vertex references out of range, duplicate or missing item
 // numbers, non-numeric fields, NaN or infinite numbers, dimension other than 2, a count that the
-// rest of the file could not possibly hold, which is refused before any allocation). Files that
-// cannot be opened or written raise Error(ErrorCode::kIo).
+// rest of the file could not possibly hold, which is refused before any allocation); so is a
+// file that cannot be opened. Files that cannot be written raise Error(ErrorCode::kIo).
 //
 // Writers produce files in the same formats, numbers in the shortest form that reads back to the
 // same double (so a write/read round trip keeps every bit), and replace the target only once the
@@ -144,10 +144,12 @@ EdgeFile parse_edge(std::string_view text, std::string_view source_name, std::si
 // domain and is not used), otherwise from the edges of NAME.edge with a nonzero marker, and are
 // empty when neither exists. The first attribute of the .ele file becomes the triangle regions
 // when every value of it is an integer (the Mesh has no place for real-valued triangle
-// attributes). Neighbours are computed; an edge shared by more than two triangles, or by two
-// triangles that run along it in the same direction, is an Error(kInvalidInput). 6-node triangles
-// make a second-order mesh (mesh.hpp) when every segment is an edge of them, and otherwise their
-// midpoint nodes stay vertices of the mesh in no triangle.
+// attributes). Clockwise triangles (exact orientation test) are turned counter-clockwise, as
+// the .msh reader does. Neighbours are computed; an edge shared by more than two triangles, or by
+// two triangles that run along it in the same direction, is an Error(kInvalidInput). 6-node
+// triangles, whose six nodes must be distinct, make a second-order mesh (mesh.hpp) when every
+// segment is an edge of them, and otherwise their midpoint nodes stay vertices of the mesh in no
+// triangle.
 Mesh read_triangle_mesh(const std::filesystem::path& path);
 
 // The text of Triangle files for `mesh`, items numbered from `first_index` (0 or 1). A mesh
