@@ -36,7 +36,7 @@ struct MeshOptions {
   ImproveOptions improve;
   // The paper's last stage is on by default: a solver expects a numbering with a small matrix
   // band. kNone keeps the input's vertex numbering as Triangle does (input vertex v is output
-  // vertex v; the added nodes follow them, in breadth-first order among themselves).
+  // vertex v; the added nodes follow them, along a Hilbert curve over their positions).
   RenumberMethod renumber = RenumberMethod::kBfs;
   // 1: 3-node triangles; 2: 6-node triangles whose mid-side nodes on curved edges lie on the
   // curves, made after renumbering (which numbers the corner nodes only).

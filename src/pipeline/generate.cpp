@@ -2,6 +2,7 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <span>
 #include <sstream>
 
 #include "planemesh/delaunay.hpp"
@@ -78,19 +79,18 @@ void restore_input_numbering(Mesh& mesh, const RepairResult& repaired, std::size
 }
 
 // RenumberMethod::kNone keeps the input vertices' numbers, but the insertion order of the added
-// nodes scatters neighbours over the whole id range (the band is about the vertex count): they
-// take their ids, after the input vertices, in the order of a breadth-first renumbering instead.
+// nodes scatters neighbours over the whole id range: they take their ids, after the input
+// vertices, along a Hilbert curve over their positions instead, so that nodes of one element
+// lie close in memory. A breadth-first order would also make the band small, but it cost as
+// much as the bfs renumbering, which is what the user declined.
 void order_added_nodes(Mesh& mesh, std::size_t input_vertices) {
-  const std::vector<VertexId> place = renumbering_order(mesh, RenumberMethod::kBfs);
-  std::vector<VertexId> added_at(mesh.points.size(), kInvalid);
-  for (std::size_t v = input_vertices; v < mesh.points.size(); ++v) {
-    added_at[place[v]] = static_cast<VertexId>(v);
-  }
+  const std::span<const Point> added(mesh.points.data() + input_vertices,
+                                     mesh.points.size() - input_vertices);
+  const std::vector<VertexId> along = insertion_order(added, InsertionOrder::kHilbert, 0);
   std::vector<VertexId> new_id(mesh.points.size());
   for (std::size_t v = 0; v < input_vertices; ++v) new_id[v] = static_cast<VertexId>(v);
-  auto next = static_cast<VertexId>(input_vertices);
-  for (const VertexId v : added_at) {
-    if (v != kInvalid) new_id[v] = next++;
+  for (std::size_t i = 0; i < along.size(); ++i) {
+    new_id[input_vertices + along[i]] = static_cast<VertexId>(input_vertices + i);
   }
   apply_renumbering(mesh, new_id);
 }

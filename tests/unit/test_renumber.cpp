@@ -575,7 +575,11 @@ TEST(Renumber, PipelineNumbersForTheMatrixByDefault) {
   EXPECT_EQ(renumbering_order(again, RenumberMethod::kBfs).size(), again.points.size());
 }
 
-TEST(Renumber, NoneKeepsInputVerticesAndOrdersTheAddedNodes) {
+// The added nodes follow a Hilbert curve, which keeps the nodes of an element close in memory
+// (the envelope small) but not the band: the curve's halves meet along a line across the whole
+// domain. Against the same mesh with its added nodes shuffled, the envelope must be several
+// times smaller; against the bfs renumbering, not far above.
+TEST(Renumber, NoneKeepsInputVerticesAndOrdersTheAddedNodesAlongACurve) {
   const Domain domain = square_with_hole();
   MeshOptions options;
   options.renumber = RenumberMethod::kNone;
@@ -586,21 +590,20 @@ TEST(Renumber, NoneKeepsInputVerticesAndOrdersTheAddedNodes) {
     EXPECT_EQ(mesh.points[v], domain.vertices[v].position) << "input vertex " << v;
   }
   expect_triangles_follow_nodes(mesh);
-  // The added nodes keep the relative order of a breadth-first numbering, and leaving out the
-  // input vertices from an order brings no two nodes farther apart.
+  EXPECT_EQ(result.renumbering.before.profile, result.renumbering.after.profile);
+
+  const std::size_t inputs = domain.vertices.size();
+  std::vector<VertexId> shuffle(mesh.points.size());
+  for (VertexId v = 0; v < shuffle.size(); ++v) shuffle[v] = v;
+  std::mt19937 random(3);
+  std::shuffle(shuffle.begin() + static_cast<std::ptrdiff_t>(inputs), shuffle.end(), random);
+  Mesh shuffled = mesh;
+  apply_renumbering(shuffled, shuffle);
   Mesh renumbered = mesh;
   const MatrixProfile bfs = renumber(renumbered, RenumberMethod::kBfs).after;
-  std::uint64_t added_band = 0;
-  for (const auto& t : mesh.triangles) {
-    for (int k = 0; k < 3; ++k) {
-      const VertexId a = t[static_cast<std::size_t>(k)];
-      const VertexId b = t[static_cast<std::size_t>((k + 1) % 3)];
-      if (a < domain.vertices.size() || b < domain.vertices.size()) continue;
-      added_band = std::max<std::uint64_t>(added_band, a > b ? a - b : b - a);
-    }
-  }
-  EXPECT_LE(added_band, bfs.bandwidth);
-  EXPECT_EQ(result.renumbering.before.profile, result.renumbering.after.profile);
+  const std::uint64_t profile = result.renumbering.after.profile;
+  EXPECT_LT(profile * 4, matrix_profile(shuffled).profile);
+  EXPECT_LT(profile, bfs.profile * 4);
 }
 
 // Every corpus domain meshed as the tool meshes it by default (angles of at least 30 degrees)
