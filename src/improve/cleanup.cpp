@@ -332,6 +332,7 @@ class DenseSplitter {
 }  // namespace
 
 std::size_t remove_sparse_nodes(Context& context) {
+  context.stars_current = false;
   // The candidates are fixed first: a deletion lowers its neighbours' degrees, and letting that
   // cascade within one sweep would thin out whole areas.
   std::vector<VertexId> sparse;
@@ -349,6 +350,7 @@ std::size_t remove_sparse_nodes(Context& context) {
 }
 
 std::size_t split_dense_nodes(Context& context) {
+  context.stars_current = false;
   DenseSplitter splitter(context);
   std::size_t inserted = 0;
   // Nodes inserted by this sweep are not visited by it.

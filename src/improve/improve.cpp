@@ -100,6 +100,7 @@ void flip_counted(Context& context, HalfEdge h) {
   const VertexId c = mesh.destination(h);
   const VertexId d = mesh.apex(mesh.twin(h));
   mesh.flip(h);
+  for (const VertexId v : {a, b, c, d}) context.star_changes(v);
   ++context.degree[a];
   ++context.degree[d];
   --context.degree[b];

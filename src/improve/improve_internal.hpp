@@ -104,9 +104,18 @@ struct Context {
   std::vector<std::uint32_t> segment_from;
   std::vector<std::uint32_t> segment_to;
   std::vector<std::optional<Curve>> curves;
-  Ring ring;                         // scratch
-  StarIndex stars;                   // built by each smoothing sweep
-  std::vector<HalfEdge> edge_stack;  // scratch
+  Ring ring;  // scratch
+  // Built by a smoothing sweep and kept for the next one while only flip_counted changes the
+  // mesh: it lists the vertices of the flips in `star_changed`, whose stars the next sweep
+  // collects by a walk. The swaps between the two sweeps of a pass are a few hundred among
+  // a million triangles, where a rebuild would read them all. Clean-up's removals and
+  // insertions retriangulate stars wholesale: it sets stars_current to false, and the next
+  // sweep rebuilds.
+  StarIndex stars;
+  bool stars_current = false;
+  std::vector<std::uint8_t> star_changed;  // per vertex of the index
+  std::vector<VertexId> changed_stars;     // the vertices flagged in star_changed
+  std::vector<HalfEdge> edge_stack;        // scratch
 
   [[nodiscard]] bool movable(VertexId v) const {
     return !boundary[v] && !(mesh.vertex_flags(v) & kVertexFixed) &&
@@ -120,6 +129,12 @@ struct Context {
   [[nodiscard]] double area_bound_of(TriangleId t) const { return area_bound(mesh.region(t)); }
   // Registers a vertex added to the mesh (an interior node).
   void add_vertex_slot();
+  // Records that the triangles around v changed (see stars).
+  void star_changes(VertexId v) {
+    if (!stars_current || star_changed[v]) return;
+    star_changed[v] = 1;
+    changed_stars.push_back(v);
+  }
   const Curve& curve(EdgeId edge);
 };
 

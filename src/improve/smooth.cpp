@@ -88,7 +88,16 @@ class Smoother {
 
   // v is movable, so its star is a closed ring: every neighbour is the first of one pair.
   bool smooth_interior(VertexId v) {
-    pairs_ = context_.stars.of(v);
+    if (context_.star_changed[v]) {
+      collect_ring(mesh_, v, ring_);
+      ring_pairs_.clear();
+      for (std::size_t i = 0; i < ring_.triangles.size(); ++i) {
+        ring_pairs_.push_back({ring_.vertices[i], ring_.after(i)});
+      }
+      pairs_ = ring_pairs_;
+    } else {
+      pairs_ = context_.stars.of(v);
+    }
     bound_ = context_.area_bound_of(mesh_.vertex_triangle(v));
     const Point p = mesh_.point(v);
     Point mean{0.0, 0.0};
@@ -304,7 +313,13 @@ void StarIndex::build(const Triangulation& mesh) {
 }
 
 std::size_t smooth_nodes(Context& context, SmoothingMethod method) {
-  context.stars.build(context.mesh);
+  if (!context.stars_current) {
+    context.stars.build(context.mesh);
+    for (const VertexId v : context.changed_stars) context.star_changed[v] = 0;
+    context.changed_stars.clear();
+    context.star_changed.resize(context.mesh.vertex_count(), 0);
+    context.stars_current = true;
+  }
   Smoother smoother(context, method);
   const bool slide = context.options.slide_on_curves;
   std::size_t moved = 0;

@@ -59,8 +59,16 @@ std::size_t balance_degrees(Context& context) {
   const auto& degree = context.degree;
   std::size_t swaps = 0;
   const auto capacity = static_cast<TriangleId>(mesh.triangle_capacity());
+  // A triangle whose three vertices all have degree 5 or 6 stops at the first test below on each
+  // of its edges: checking the whole triangle at once saves the other reads where most
+  // triangles end.
+  auto regular = [](std::uint32_t d) { return d - 5 <= 1; };
   for (TriangleId t = 0; t < capacity; ++t) {
     if (!mesh.is_live(t)) continue;
+    const auto corners = mesh.vertices(t);
+    if (regular(degree[corners[0]]) && regular(degree[corners[1]]) && regular(degree[corners[2]])) {
+      continue;
+    }
     for (int k = 0; k < 3; ++k) {
       const HalfEdge h = half_edge(t, k);
       // Fig. 31: the edge 2-4 runs from origin to destination; 1 and 3 are the apexes.
