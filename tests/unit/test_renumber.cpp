@@ -608,7 +608,8 @@ TEST(Renumber, NoneKeepsInputVerticesAndOrdersTheAddedNodesAlongACurve) {
 
 // Every corpus domain meshed as the tool meshes it by default (angles of at least 30 degrees)
 // and as the bare constrained triangulation, in the input numbering: bfs must come within 5% of
-// reverse Cuthill-McKee in both band and envelope. It prints every method's band and envelope.
+// reverse Cuthill-McKee in both band and envelope, and in fact never exceed it. It prints every
+// method's band and envelope.
 TEST(RenumberCorpus, BfsIsWithinFivePercentOfRcmOnEveryMesh) {
   const auto shared = testing::shared_dir();
   if (!shared) GTEST_SKIP() << "the shared corpus is not beside the checkout";
@@ -661,6 +662,9 @@ TEST(RenumberCorpus, BfsIsWithinFivePercentOfRcmOnEveryMesh) {
           static_cast<unsigned long long>(rcm.profile), band_ratio, profile_ratio);
       EXPECT_LE(bfs.bandwidth * 20, rcm.bandwidth * 21) << name << " (" << kind << ")";
       EXPECT_LE(bfs.profile * 20, rcm.profile * 21) << name << " (" << kind << ")";
+      // rcm's numbering is one of bfs's candidates and its yardstick, so neither exceeds it.
+      EXPECT_LE(bfs.bandwidth, rcm.bandwidth) << name << " (" << kind << ")";
+      EXPECT_LE(bfs.profile, rcm.profile) << name << " (" << kind << ")";
     }
   }
   EXPECT_GE(meshes, 2 * (static_cast<int>(files.size()) - 1)) << "only one domain may be refused";
