@@ -17,6 +17,8 @@ const char* const kConvertHelp =
     "options:\n"
     "  --msh-version V              Gmsh format version of .msh output: 4.1 or 2.2; default 4.1\n"
     "  --msh-binary                 binary .msh output; default ASCII\n"
+    "  --svg-colour NAME            .svg fill: region (a colour per sub-domain) or quality (a\n"
+    "                               ramp by the alpha coefficient, with a legend); default region\n"
     "  --quiet                      no progress lines on stderr\n";
 
 int run_convert(Arguments& args) {

@@ -26,6 +26,8 @@ const char* const kMeshHelp =
     "                               (Gmsh), .vtu (VTK), .json (statistics)\n"
     "  --msh-version V              Gmsh format of .msh output: 4.1 or 2.2; default 4.1\n"
     "  --msh-binary                 binary .msh output; default ASCII\n"
+    "  --svg-colour NAME            .svg fill: region (a colour per sub-domain) or quality (a\n"
+    "                               ramp by the alpha coefficient, with a legend); default region\n"
     "  --boundary-nodes N           add exactly N nodes along the boundary, distributed by\n"
     "                               weighted length (paper Fig. 2); default: from --size\n"
     "  --size H                     target boundary edge length (weighted); default: derived\n"

@@ -14,6 +14,7 @@ namespace {
 // The writer settings of the run, kept here rather than passed along so that every command's
 // queue_outputs call applies them.
 io::GmshOptions msh_options;
+io::SvgOptions svg_options;
 
 bool is_triangle_pair(const std::filesystem::path& ext) {
   return ext == ".node" || ext == ".ele";
@@ -28,6 +29,10 @@ void take_output_options(Arguments& args) {
                               : io::GmshVersion::k41;
   }
   msh_options.binary = args.flag("--msh-binary");
+  if (auto v = args.value({"--svg-colour", "--svg-color"})) {
+    svg_options.colouring =
+        io::parse_svg_colouring(choice("--svg-colour", *v, {"region", "quality"}));
+  }
 }
 
 void check_output_names(const std::vector<std::string>& outputs) {
@@ -63,7 +68,7 @@ void queue(io::OutputFiles& files, const std::vector<std::string>& outputs, cons
     } else if (ext == ".json") {
       files.add(path, result ? io::format_stats_json(*result) : io::format_stats_json(mesh));
     } else {
-      files.add(path, io::format_svg(mesh));
+      files.add(path, io::format_svg(mesh, svg_options));
     }
   }
 }

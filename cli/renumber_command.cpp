@@ -23,6 +23,7 @@ const char* const kRenumberHelp =
     "                               default bfs\n"
     "  --msh-version V              Gmsh format version of .msh output: 4.1 or 2.2; default 4.1\n"
     "  --msh-binary                 binary .msh output; default ASCII\n"
+    "  --svg-colour NAME            .svg fill: region or quality (alpha ramp); default region\n"
     "  --quiet                      no progress lines on stderr\n";
 
 namespace {

@@ -27,6 +27,8 @@ const char* const kTriangulateHelp =
     "                               .vtu (VTK), .json (statistics)\n"
     "  --msh-version V              Gmsh format of .msh output: 4.1 or 2.2; default 4.1\n"
     "  --msh-binary                 binary .msh output; default ASCII\n"
+    "  --svg-colour NAME            .svg fill: region (a colour per sub-domain) or quality (a\n"
+    "                               ramp by the alpha coefficient, with a legend); default region\n"
     "  --algorithm NAME             bowyer-watson (empty circumcircle) or flip (inner angles);\n"
     "                               default bowyer-watson\n"
     "  --order NAME                 insertion order: brio, hilbert or random; default brio\n"

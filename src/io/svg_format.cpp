@@ -1,30 +1,107 @@
-// Coordinates are mapped into a fixed pixel box (y pointing down in SVG, so it is flipped) and
-// written with four decimals: enough for any zoom a browser offers, and it keeps a 100k-triangle
-// picture to a few megabytes. Triangles of one region share one <path>, which renders far faster
-// than one element per triangle.
+// Size: a 100k-triangle picture must stay small enough to open and to commit. Coordinates are
+// rounded to a grid of a tenth of a pixel (finer than any screen shows at the picture's size)
+// and written as integers in a viewBox of that unit; each triangle is a relative move from the
+// previous one plus two relative lines, with no separator where a minus sign already separates.
+// Deltas are taken between rounded points, so rounding never accumulates. Triangles of one
+// colour share one <path>, which also renders far faster than one element per triangle.
 #include "planemesh/io/svg_format.hpp"
 
 #include <algorithm>
+#include <array>
 #include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <map>
+#include <vector>
+
+#include "planemesh/error.hpp"
+#include "planemesh/quality.hpp"
 
 namespace planemesh::io {
 
 namespace {
 
+constexpr double kUnitsPerPixel = 10;
+constexpr double kMarginPixels = 10;
+constexpr double kLegendPixels = 34;
+
 const char* const kRegionColours[] = {"#dce9f5", "#f6e3c8", "#dff0d8", "#f2dede",
                                       "#e8e0f3", "#fcf8e3", "#d9f2f2", "#f0e0ea"};
+// ColorBrewer's RdYlGn with 8 classes: tells bad from good at a glance, also to most
+// colour-blind readers (red-to-green runs dark-light-dark in lightness as well).
+const char* const kAlphaColours[] = {"#d73027", "#f46d43", "#fdae61", "#fee08b",
+                                     "#d9ef8b", "#a6d96a", "#66bd63", "#1a9850"};
+static_assert(std::size(kAlphaColours) == std::size(kSvgAlphaClassEnds) + 1);
 
+using GridPoint = std::array<std::int64_t, 2>;
+
+void append_integer(std::string& out, std::int64_t value) {
+  char buffer[24];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  out.append(buffer, result.ptr);
+}
+
+// A number of the picture's header or legend, in user units, with at most one decimal.
 void append_number(std::string& out, double value) {
   char buffer[32];
-  const auto result =
-      std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, 2);
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, std::round(value * 10) / 10,
+                                    std::chars_format::general);
   out.append(buffer, result.ptr);
+}
+
+// Appends the pair "dx dy" of path data, with a space only where the sign does not separate.
+void append_pair(std::string& out, std::int64_t dx, std::int64_t dy, bool after_letter) {
+  if (!after_letter && dx >= 0) out += ' ';
+  append_integer(out, dx);
+  if (dy >= 0) out += ' ';
+  append_integer(out, dy);
+}
+
+// Path data of one colour: relative moves chain from the start of the previous triangle.
+struct PathData {
+  std::string d;
+  GridPoint pen{0, 0};
+  std::size_t triangles = 0;
+
+  void add_triangle(const GridPoint& a, const GridPoint& b, const GridPoint& c) {
+    d += 'm';
+    append_pair(d, a[0] - pen[0], a[1] - pen[1], true);
+    d += 'l';
+    append_pair(d, b[0] - a[0], b[1] - a[1], true);
+    append_pair(d, c[0] - b[0], c[1] - b[1], false);
+    d += 'z';
+    pen = a;
+    ++triangles;
+  }
+};
+
+std::size_t alpha_class(double alpha) {
+  std::size_t k = 0;
+  for (; k < std::size(kSvgAlphaClassEnds); ++k) {
+    if (alpha < kSvgAlphaClassEnds[k]) return k;
+  }
+  return k;
 }
 
 }  // namespace
 
+std::string_view svg_colouring_name(SvgColouring colouring) {
+  return colouring == SvgColouring::kQuality ? "quality" : "region";
+}
+
+SvgColouring parse_svg_colouring(std::string_view name) {
+  if (name == "region") return SvgColouring::kRegion;
+  if (name == "quality") return SvgColouring::kQuality;
+  throw Error(ErrorCode::kInvalidInput,
+              "unknown SVG colouring '" + std::string(name) + "' (choose one of: region, quality)");
+}
+
 std::string format_svg(const Mesh& mesh, const SvgOptions& options) {
+  if (!std::isfinite(options.width_pixels) || !(options.width_pixels > 2 * kMarginPixels)) {
+    throw Error(ErrorCode::kInvalidInput, "SVG width must be a finite number of pixels above " +
+                                              std::to_string(2 * kMarginPixels));
+  }
   BoundingBox box{{0, 0}, {1, 1}};
   if (!mesh.points.empty()) {
     box = {mesh.points[0], mesh.points[0]};
@@ -33,68 +110,151 @@ std::string format_svg(const Mesh& mesh, const SvgOptions& options) {
       box.max = {std::max(box.max.x, p.x), std::max(box.max.y, p.y)};
     }
   }
-  const double margin = 10;
   const double extent = std::max({box.width(), box.height(), 1e-300});
-  const double scale = (options.width_pixels - 2 * margin) / std::max(box.width(), extent * 1e-3);
-  const double height = box.height() * scale + 2 * margin;
-  auto px = [&](const Point& p) {
-    return Point{margin + (p.x - box.min.x) * scale, height - margin - (p.y - box.min.y) * scale};
+  const double scale =
+      (options.width_pixels - 2 * kMarginPixels) / std::max(box.width(), extent * 1e-3);
+  const double mesh_height = box.height() * scale + 2 * kMarginPixels;
+  const bool quality = options.colouring == SvgColouring::kQuality;
+  const double height = mesh_height + (quality ? kLegendPixels : 0);
+  // y points down in SVG, so it is flipped.
+  auto grid = [&](const Point& p) {
+    return GridPoint{
+        std::llround((kMarginPixels + (p.x - box.min.x) * scale) * kUnitsPerPixel),
+        std::llround((mesh_height - kMarginPixels - (p.y - box.min.y) * scale) * kUnitsPerPixel)};
   };
-  auto append_point = [&](std::string& out, const Point& p) {
-    const Point q = px(p);
-    append_number(out, q.x);
-    out += ',';
-    append_number(out, q.y);
-  };
+  std::vector<GridPoint> points(mesh.points.size());
+  std::transform(mesh.points.begin(), mesh.points.end(), points.begin(), grid);
+
+  // Edges thinner than a tenth of the typical edge would vanish, thicker ones would hide the
+  // fill of a dense mesh: the stroke follows the mean triangle size, up to 0.4 pixel.
+  const double pixel_area = box.width() * box.height() * scale * scale;
+  const double typical_edge =
+      mesh.triangles.empty()
+          ? 0.0
+          : std::sqrt(2 * pixel_area / static_cast<double>(mesh.triangles.size()));
+  const double stroke = std::clamp(0.08 * typical_edge, 0.05, 0.4) * kUnitsPerPixel;
+
+  std::map<int, PathData> paths;  // by region id, or by alpha class
+  double min_alpha = 1;
+  double sum_alpha = 0;
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const auto& tri = mesh.triangles[t];
+    int key = 0;
+    if (quality) {
+      const double alpha =
+          alpha_quality(mesh.points[tri[0]], mesh.points[tri[1]], mesh.points[tri[2]]);
+      min_alpha = std::min(min_alpha, alpha);
+      sum_alpha += alpha;
+      key = static_cast<int>(alpha_class(alpha));
+    } else if (!mesh.triangle_regions.empty()) {
+      key = mesh.triangle_regions[t];
+    }
+    paths[key].add_triangle(points[tri[0]], points[tri[1]], points[tri[2]]);
+  }
 
   std::string svg;
   svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"";
   append_number(svg, options.width_pixels);
   svg += "\" height=\"";
   append_number(svg, height);
+  svg += "\" viewBox=\"0 0 ";
+  append_number(svg, options.width_pixels * kUnitsPerPixel);
+  svg += ' ';
+  append_number(svg, height * kUnitsPerPixel);
   svg += "\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-
-  std::map<int, std::string> paths;
-  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-    const int region = mesh.triangle_regions.empty() ? 0 : mesh.triangle_regions[t];
-    std::string& d = paths[region];
-    const auto& tri = mesh.triangles[t];
-    d += 'M';
-    append_point(d, mesh.points[tri[0]]);
-    d += 'L';
-    append_point(d, mesh.points[tri[1]]);
-    d += 'L';
-    append_point(d, mesh.points[tri[2]]);
-    d += 'Z';
-  }
-  for (const auto& [region, d] : paths) {
+  for (const auto& [key, path] : paths) {
     const auto colour =
-        kRegionColours[static_cast<std::size_t>(std::abs(region)) % std::size(kRegionColours)];
+        quality
+            ? kAlphaColours[key]
+            : kRegionColours[static_cast<std::size_t>(std::abs(key)) % std::size(kRegionColours)];
     svg += "<path fill=\"";
     svg += colour;
-    svg += "\" stroke=\"#333\" stroke-width=\"0.4\" stroke-linejoin=\"round\" d=\"";
-    svg += d;
+    svg += "\" stroke=\"#333\" stroke-width=\"";
+    append_number(svg, stroke);
+    svg += "\" stroke-linejoin=\"round\" d=\"";
+    svg += path.d;
     svg += "\"/>\n";
   }
   if (!mesh.segments.empty()) {
-    svg += "<path fill=\"none\" stroke=\"#000\" stroke-width=\"1.6\" stroke-linecap=\"round\" d=\"";
+    svg += "<path fill=\"none\" stroke=\"#000\" stroke-width=\"";
+    append_number(svg, std::max(stroke * 4, 0.8 * kUnitsPerPixel));
+    svg += "\" stroke-linecap=\"round\" d=\"";
     for (const auto& s : mesh.segments) {
+      const GridPoint& a = points[s.a];
+      const GridPoint& b = points[s.b];
       svg += 'M';
-      append_point(svg, mesh.points[s.a]);
-      svg += 'L';
-      append_point(svg, mesh.points[s.b]);
+      append_pair(svg, a[0], a[1], true);
+      svg += 'l';
+      append_pair(svg, b[0] - a[0], b[1] - a[1], true);
     }
     svg += "\"/>\n";
   }
   if (options.show_vertices) {
     svg += "<g fill=\"#c00\">\n";
-    for (const Point& p : mesh.points) {
-      const Point q = px(p);
+    for (const GridPoint& q : points) {
       svg += "<circle cx=\"";
-      append_number(svg, q.x);
+      append_integer(svg, q[0]);
       svg += "\" cy=\"";
-      append_number(svg, q.y);
-      svg += "\" r=\"1.5\"/>\n";
+      append_integer(svg, q[1]);
+      svg += "\" r=\"15\"/>\n";
+    }
+    svg += "</g>\n";
+  }
+  if (quality) {
+    // A row of swatches under the mesh, labelled at the class boundaries, then the figures.
+    const double u = kUnitsPerPixel;
+    const double swatch = (options.width_pixels - 2 * kMarginPixels) * 0.5 /
+                          static_cast<double>(std::size(kAlphaColours)) * u;
+    const double top = (mesh_height + 2) * u;
+    const double left = kMarginPixels * u + 40 * u;
+    svg += "<g font-family=\"sans-serif\" font-size=\"";
+    append_number(svg, 11 * u);
+    svg += "\">\n<text x=\"";
+    append_number(svg, kMarginPixels * u);
+    svg += "\" y=\"";
+    append_number(svg, top + 11 * u);
+    svg += "\">alpha</text>\n";
+    for (std::size_t k = 0; k < std::size(kAlphaColours); ++k) {
+      const double x = left + static_cast<double>(k) * swatch;
+      svg += "<rect x=\"";
+      append_number(svg, x);
+      svg += "\" y=\"";
+      append_number(svg, top);
+      svg += "\" width=\"";
+      append_number(svg, swatch);
+      svg += "\" height=\"";
+      append_number(svg, 14 * u);
+      svg += "\" fill=\"";
+      svg += kAlphaColours[k];
+      svg += "\"/>\n";
+    }
+    svg += "<g text-anchor=\"middle\">\n";
+    for (std::size_t k = 0; k <= std::size(kSvgAlphaClassEnds) + 1; ++k) {
+      const double value = k == 0                               ? 0.0
+                           : k <= std::size(kSvgAlphaClassEnds) ? kSvgAlphaClassEnds[k - 1]
+                                                                : 1.0;
+      svg += "<text x=\"";
+      append_number(svg, left + static_cast<double>(k) * swatch);
+      svg += "\" y=\"";
+      append_number(svg, top + 27 * u);
+      svg += "\">";
+      char label[16];
+      std::snprintf(label, sizeof label, "%g", value);
+      svg += label;
+      svg += "</text>\n";
+    }
+    svg += "</g>\n";
+    if (!mesh.triangles.empty()) {
+      char figures[96];
+      std::snprintf(figures, sizeof figures, "min %.3f, mean %.3f, %zu triangles", min_alpha,
+                    sum_alpha / static_cast<double>(mesh.triangles.size()), mesh.triangles.size());
+      svg += "<text x=\"";
+      append_number(svg, left + static_cast<double>(std::size(kAlphaColours)) * swatch + 12 * u);
+      svg += "\" y=\"";
+      append_number(svg, top + 11 * u);
+      svg += "\">";
+      svg += figures;
+      svg += "</text>\n";
     }
     svg += "</g>\n";
   }
