@@ -12,6 +12,7 @@
 #include "planemesh/io/output_files.hpp"
 #include "planemesh/pipeline.hpp"
 #include "report.hpp"
+#include "triangle_switches.hpp"
 
 namespace planemesh::cli {
 
@@ -77,7 +78,10 @@ const char* const kMeshHelp =
     "  --insertion-order NAME       brio, hilbert or random; default brio (also accepted as\n"
     "                               --order NAME)\n"
     "  --seed N                     seed of the random and brio orders; default 1\n"
-    "  --quiet                      no progress lines and no warnings on stderr\n";
+    "  --quiet                      no progress lines and no warnings on stderr\n"
+    "  --triangle-switches STRING   Triangle's switches, e.g. pq30a0.1zen: each maps onto the\n"
+    "                               options above or is refused with the reason (README);\n"
+    "                               an option that sets the same thing as a switch is an error\n";
 
 namespace {
 
@@ -234,9 +238,11 @@ MeshOptions mesh_options(Arguments& args) {
 }  // namespace
 
 int run_mesh(Arguments& args) {
-  const bool quiet = args.flag("--quiet");
+  const auto switches = take_mesh_switches(args);
+  const bool quiet = args.flag("--quiet") || (switches && switches->switches.quiet);
   const auto outputs = args.values({"-o", "--output"});
-  const MeshOptions options = mesh_options(args);
+  MeshOptions options = mesh_options(args);
+  if (switches) apply_mesh_switches(*switches, options);
   const auto inputs = args.positionals();
   if (inputs.size() != 1) throw UsageError("planemesh mesh takes exactly one DOMAIN file");
   check_output_names(outputs);
@@ -280,7 +286,10 @@ int run_mesh(Arguments& args) {
               std::to_string(numbering.before.profile) + " -> " +
               std::to_string(numbering.after.profile));
   io::OutputFiles files;
-  queue_outputs(files, outputs, result, input.first_index);
+  const int first_index =
+      switches ? switch_first_index(switches->switches, input.first_index) : input.first_index;
+  queue_outputs(files, outputs, result, first_index);
+  if (switches) queue_switch_outputs(files, switches->switches, outputs, result.mesh, first_index);
   files.commit();
   const double total =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

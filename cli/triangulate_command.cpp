@@ -10,6 +10,7 @@
 #include "planemesh/io/output_files.hpp"
 #include "planemesh/io/triangle_format.hpp"
 #include "report.hpp"
+#include "triangle_switches.hpp"
 
 namespace planemesh::cli {
 
@@ -37,7 +38,9 @@ const char* const kTriangulateHelp =
     "auto\n"
     "  --seed N                     seed of the random and brio orders; default 1\n"
     "  --check                      verify the result (topology, orientation, Delaunay) exactly\n"
-    "  --quiet                      no progress lines and no warnings on stderr\n";
+    "  --quiet                      no progress lines and no warnings on stderr\n"
+    "  --triangle-switches STRING   Triangle's switches that apply to points: z, e, n, c, i,\n"
+    "                               C, Q, V (README); the others are refused with the reason\n";
 
 namespace {
 
@@ -76,10 +79,12 @@ DelaunayOptions delaunay_options(Arguments& args) {
 }  // namespace
 
 int run_triangulate(Arguments& args) {
-  const bool quiet = args.flag("--quiet");
-  const bool check = args.flag("--check");
+  const auto switches = take_triangulate_switches(args);
+  const bool quiet = args.flag("--quiet") || (switches && switches->quiet);
+  const bool check = args.flag("--check") || (switches && switches->check);
   const auto outputs = args.values({"-o", "--output"});
-  const DelaunayOptions options = delaunay_options(args);
+  DelaunayOptions options = delaunay_options(args);
+  if (switches && switches->incremental) options.retriangulation = Retriangulation::kInnerAngles;
   const auto inputs = args.positionals();
   if (inputs.size() != 1) throw UsageError("planemesh triangulate takes exactly one POINTS file");
   check_output_names(outputs);
@@ -117,7 +122,10 @@ int run_triangulate(Arguments& args) {
   mesh.point_attributes = input.attributes;
   if (input.has_markers) mesh.point_markers = input.markers;
   io::OutputFiles files;
-  queue_outputs(files, outputs, mesh, input.first_index);
+  const int first_index =
+      switches ? switch_first_index(*switches, input.first_index) : input.first_index;
+  queue_outputs(files, outputs, mesh, first_index);
+  if (switches) queue_switch_outputs(files, *switches, outputs, mesh, first_index);
   files.commit();
   report.info(std::to_string(mesh.vertex_count()) + " vertices, " +
               std::to_string(mesh.triangle_count()) + " triangles written in " + seconds(start));

@@ -26,6 +26,13 @@ foreach(source IN LISTS test_sources)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
 
+# The parser of --triangle-switches lives in the command-line tool; its test compiles it in.
+if(TARGET test_triangle_switches)
+  target_sources(test_triangle_switches PRIVATE ${PROJECT_SOURCE_DIR}/cli/triangle_switches.cpp
+                                                ${PROJECT_SOURCE_DIR}/cli/arguments.cpp)
+  target_include_directories(test_triangle_switches PRIVATE ${PROJECT_SOURCE_DIR}/cli)
+endif()
+
 find_library(GMP_LIBRARY gmp)
 find_library(GMPXX_LIBRARY gmpxx)
 find_path(GMP_INCLUDE_DIR gmpxx.h)
