@@ -19,6 +19,7 @@ const char* const kConvertHelp =
     "  --msh-binary                 binary .msh output; default ASCII\n"
     "  --svg-colour NAME            .svg fill: region (a colour per sub-domain) or quality (a\n"
     "                               ramp by the alpha coefficient, with a legend); default region\n"
+    "  --svg-window X0,Y0,X1,Y1     .svg shows only this part of the plane (a zoom)\n"
     "  --quiet                      no progress lines on stderr\n";
 
 int run_convert(Arguments& args) {

@@ -29,6 +29,7 @@ const char* const kMeshHelp =
     "  --msh-binary                 binary .msh output; default ASCII\n"
     "  --svg-colour NAME            .svg fill: region (a colour per sub-domain) or quality (a\n"
     "                               ramp by the alpha coefficient, with a legend); default region\n"
+    "  --svg-window X0,Y0,X1,Y1     .svg shows only this part of the plane (a zoom)\n"
     "  --boundary-nodes N           add exactly N nodes along the boundary, distributed by\n"
     "                               weighted length (paper Fig. 2); default: from --size\n"
     "  --size H                     target boundary edge length (weighted); default: derived\n"

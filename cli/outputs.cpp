@@ -1,5 +1,6 @@
 #include "outputs.hpp"
 
+#include <cmath>
 #include <filesystem>
 
 #include "planemesh/io/stats_json.hpp"
@@ -32,6 +33,28 @@ void take_output_options(Arguments& args) {
   if (auto v = args.value({"--svg-colour", "--svg-color"})) {
     svg_options.colouring =
         io::parse_svg_colouring(choice("--svg-colour", *v, {"region", "quality"}));
+  }
+  if (auto v = args.value({"--svg-window"})) {
+    double c[4] = {};
+    std::size_t at = 0;
+    for (int k = 0; k < 4; ++k) {
+      const std::size_t end = k < 3 ? v->find(',', at) : v->size();
+      std::size_t used = 0;
+      const std::string field = end == std::string::npos ? "" : v->substr(at, end - at);
+      try {
+        c[k] = std::stod(field, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (field.empty() || used != field.size() || !std::isfinite(c[k])) {
+        throw UsageError("option --svg-window needs XMIN,YMIN,XMAX,YMAX, not '" + *v + "'");
+      }
+      at = end + 1;
+    }
+    if (!(c[2] > c[0] && c[3] > c[1])) {
+      throw UsageError("option --svg-window needs XMIN < XMAX and YMIN < YMAX, not '" + *v + "'");
+    }
+    svg_options.window = BoundingBox{{c[0], c[1]}, {c[2], c[3]}};
   }
 }
 

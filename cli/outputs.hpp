@@ -14,7 +14,8 @@
 namespace planemesh::cli {
 
 // Takes the writer settings off the command line: --msh-version 4.1|2.2 (default 4.1),
-// --msh-binary and --svg-colour region|quality (default region). main() calls it for every command
+// --msh-binary, --svg-colour region|quality (default region) and --svg-window
+// XMIN,YMIN,XMAX,YMAX (default: the whole mesh). main() calls it for every command
 // that writes meshes before the command parses its own options, so that each command's parser needs
 // no line for them; queue_outputs then applies them for the rest of the run.
 void take_output_options(Arguments& args);

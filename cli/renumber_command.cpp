@@ -24,6 +24,7 @@ const char* const kRenumberHelp =
     "  --msh-version V              Gmsh format version of .msh output: 4.1 or 2.2; default 4.1\n"
     "  --msh-binary                 binary .msh output; default ASCII\n"
     "  --svg-colour NAME            .svg fill: region or quality (alpha ramp); default region\n"
+    "  --svg-window X0,Y0,X1,Y1     .svg shows only this part of the plane (a zoom)\n"
     "  --quiet                      no progress lines on stderr\n";
 
 namespace {

@@ -30,6 +30,7 @@ const char* const kTriangulateHelp =
     "  --msh-binary                 binary .msh output; default ASCII\n"
     "  --svg-colour NAME            .svg fill: region (a colour per sub-domain) or quality (a\n"
     "                               ramp by the alpha coefficient, with a legend); default region\n"
+    "  --svg-window X0,Y0,X1,Y1     .svg shows only this part of the plane (a zoom)\n"
     "  --algorithm NAME             bowyer-watson (empty circumcircle) or flip (inner angles);\n"
     "                               default bowyer-watson\n"
     "  --order NAME                 insertion order: brio, hilbert or random; default brio\n"

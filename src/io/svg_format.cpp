@@ -102,8 +102,17 @@ std::string format_svg(const Mesh& mesh, const SvgOptions& options) {
     throw Error(ErrorCode::kInvalidInput, "SVG width must be a finite number of pixels above " +
                                               std::to_string(2 * kMarginPixels));
   }
+  const auto& window = options.window;
+  if (window && !(std::isfinite(window->min.x) && std::isfinite(window->min.y) &&
+                  std::isfinite(window->max.x) && std::isfinite(window->max.y) &&
+                  window->width() > 0 && window->height() > 0)) {
+    throw Error(ErrorCode::kInvalidInput,
+                "SVG window must have a positive finite width and height");
+  }
   BoundingBox box{{0, 0}, {1, 1}};
-  if (!mesh.points.empty()) {
+  if (window) {
+    box = *window;
+  } else if (!mesh.points.empty()) {
     box = {mesh.points[0], mesh.points[0]};
     for (const Point& p : mesh.points) {
       box.min = {std::min(box.min.x, p.x), std::min(box.min.y, p.y)};
@@ -116,28 +125,47 @@ std::string format_svg(const Mesh& mesh, const SvgOptions& options) {
   const double mesh_height = box.height() * scale + 2 * kMarginPixels;
   const bool quality = options.colouring == SvgColouring::kQuality;
   const double height = mesh_height + (quality ? kLegendPixels : 0);
-  // y points down in SVG, so it is flipped.
+  // y points down in SVG, so it is flipped. Points far outside a window are clamped so that
+  // they stay integers; their triangles are clipped anyway.
   auto grid = [&](const Point& p) {
-    return GridPoint{
-        std::llround((kMarginPixels + (p.x - box.min.x) * scale) * kUnitsPerPixel),
-        std::llround((mesh_height - kMarginPixels - (p.y - box.min.y) * scale) * kUnitsPerPixel)};
+    const auto unit = [](double pixels) {
+      return std::llround(std::clamp(pixels * kUnitsPerPixel, -1e15, 1e15));
+    };
+    return GridPoint{unit(kMarginPixels + (p.x - box.min.x) * scale),
+                     unit(mesh_height - kMarginPixels - (p.y - box.min.y) * scale)};
   };
   std::vector<GridPoint> points(mesh.points.size());
   std::transform(mesh.points.begin(), mesh.points.end(), points.begin(), grid);
+  // Whether the bounding box of some points reaches into the window.
+  auto visible = [&](std::initializer_list<VertexId> ids) {
+    if (!window) return true;
+    BoundingBox b{mesh.points[*ids.begin()], mesh.points[*ids.begin()]};
+    for (const VertexId v : ids) {
+      const Point& p = mesh.points[v];
+      b = {{std::min(b.min.x, p.x), std::min(b.min.y, p.y)},
+           {std::max(b.max.x, p.x), std::max(b.max.y, p.y)}};
+    }
+    return b.max.x >= box.min.x && b.min.x <= box.max.x && b.max.y >= box.min.y &&
+           b.min.y <= box.max.y;
+  };
+  std::vector<std::size_t> drawn;
+  drawn.reserve(mesh.triangles.size());
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const auto& tri = mesh.triangles[t];
+    if (visible({tri[0], tri[1], tri[2]})) drawn.push_back(t);
+  }
 
   // Edges thinner than a tenth of the typical edge would vanish, thicker ones would hide the
   // fill of a dense mesh: the stroke follows the mean triangle size, up to 0.4 pixel.
   const double pixel_area = box.width() * box.height() * scale * scale;
   const double typical_edge =
-      mesh.triangles.empty()
-          ? 0.0
-          : std::sqrt(2 * pixel_area / static_cast<double>(mesh.triangles.size()));
+      drawn.empty() ? 0.0 : std::sqrt(2 * pixel_area / static_cast<double>(drawn.size()));
   const double stroke = std::clamp(0.08 * typical_edge, 0.05, 0.4) * kUnitsPerPixel;
 
   std::map<int, PathData> paths;  // by region id, or by alpha class
   double min_alpha = 1;
   double sum_alpha = 0;
-  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+  for (const std::size_t t : drawn) {
     const auto& tri = mesh.triangles[t];
     int key = 0;
     if (quality) {
@@ -162,6 +190,17 @@ std::string format_svg(const Mesh& mesh, const SvgOptions& options) {
   svg += ' ';
   append_number(svg, height * kUnitsPerPixel);
   svg += "\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  if (window) {
+    svg += "<clipPath id=\"window\"><rect x=\"";
+    append_number(svg, kMarginPixels * kUnitsPerPixel);
+    svg += "\" y=\"";
+    append_number(svg, kMarginPixels * kUnitsPerPixel);
+    svg += "\" width=\"";
+    append_number(svg, (options.width_pixels - 2 * kMarginPixels) * kUnitsPerPixel);
+    svg += "\" height=\"";
+    append_number(svg, (mesh_height - 2 * kMarginPixels) * kUnitsPerPixel);
+    svg += "\"/></clipPath>\n<g clip-path=\"url(#window)\">\n";
+  }
   for (const auto& [key, path] : paths) {
     const auto colour =
         quality
@@ -175,23 +214,28 @@ std::string format_svg(const Mesh& mesh, const SvgOptions& options) {
     svg += path.d;
     svg += "\"/>\n";
   }
-  if (!mesh.segments.empty()) {
+  std::string segments;
+  for (const auto& s : mesh.segments) {
+    if (!visible({s.a, s.b})) continue;
+    const GridPoint& a = points[s.a];
+    const GridPoint& b = points[s.b];
+    segments += 'M';
+    append_pair(segments, a[0], a[1], true);
+    segments += 'l';
+    append_pair(segments, b[0] - a[0], b[1] - a[1], true);
+  }
+  if (!segments.empty()) {
     svg += "<path fill=\"none\" stroke=\"#000\" stroke-width=\"";
     append_number(svg, std::max(stroke * 4, 0.8 * kUnitsPerPixel));
     svg += "\" stroke-linecap=\"round\" d=\"";
-    for (const auto& s : mesh.segments) {
-      const GridPoint& a = points[s.a];
-      const GridPoint& b = points[s.b];
-      svg += 'M';
-      append_pair(svg, a[0], a[1], true);
-      svg += 'l';
-      append_pair(svg, b[0] - a[0], b[1] - a[1], true);
-    }
+    svg += segments;
     svg += "\"/>\n";
   }
   if (options.show_vertices) {
     svg += "<g fill=\"#c00\">\n";
-    for (const GridPoint& q : points) {
+    for (VertexId v = 0; v < points.size(); ++v) {
+      if (!visible({v})) continue;
+      const GridPoint& q = points[v];
       svg += "<circle cx=\"";
       append_integer(svg, q[0]);
       svg += "\" cy=\"";
@@ -200,6 +244,7 @@ std::string format_svg(const Mesh& mesh, const SvgOptions& options) {
     }
     svg += "</g>\n";
   }
+  if (window) svg += "</g>\n";
   if (quality) {
     // A row of swatches under the mesh, labelled at the class boundaries, then the figures.
     const double u = kUnitsPerPixel;
@@ -244,10 +289,10 @@ std::string format_svg(const Mesh& mesh, const SvgOptions& options) {
       svg += "</text>\n";
     }
     svg += "</g>\n";
-    if (!mesh.triangles.empty()) {
+    if (!drawn.empty()) {
       char figures[96];
       std::snprintf(figures, sizeof figures, "min %.3f, mean %.3f, %zu triangles", min_alpha,
-                    sum_alpha / static_cast<double>(mesh.triangles.size()), mesh.triangles.size());
+                    sum_alpha / static_cast<double>(drawn.size()), drawn.size());
       svg += "<text x=\"";
       append_number(svg, left + static_cast<double>(std::size(kAlphaColours)) * swatch + 12 * u);
       svg += "\" y=\"";

@@ -173,6 +173,19 @@ TEST(SvgFormat, ALargeMeshTakesFewBytesPerTriangle) {
   }
 }
 
+TEST(SvgFormat, AWindowDrawsTheTrianglesReachingIntoItClipped) {
+  // x in [1.6, 2.1] reaches only triangle 2 (corners at x 1, 2, 0.5) -- and no other.
+  const SvgOptions options{.window = BoundingBox{{1.6, -0.5}, {2.1, 0.5}}};
+  const std::string svg = format_svg(sample_mesh(), options);
+  const auto paths = decode_triangle_paths(svg);
+  ASSERT_EQ(paths.size(), 1u);
+  EXPECT_EQ(paths[0].triangles.size(), 1u);
+  EXPECT_NE(svg.find("<g clip-path=\"url(#window)\">"), std::string::npos);
+  // The segment 0-1 (x in [0, 1]) lies outside: no segment path.
+  EXPECT_EQ(svg.find("fill=\"none\""), std::string::npos);
+  EXPECT_THROW((void)format_svg(sample_mesh(), {.window = BoundingBox{{0, 0}, {0, 1}}}), Error);
+}
+
 TEST(SvgFormat, RejectsBadWidthsAndColouringNames) {
   EXPECT_THROW((void)format_svg(sample_mesh(), {.width_pixels = 0}), Error);
   EXPECT_THROW((void)format_svg(sample_mesh(), {.width_pixels = std::nan("")}), Error);

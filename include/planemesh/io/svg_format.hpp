@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -27,10 +28,14 @@ struct SvgOptions {
   double width_pixels = 800;  // the height follows the mesh's aspect ratio
   bool show_vertices = false;
   SvgColouring colouring = SvgColouring::kRegion;
+  // The part of the plane to draw (a zoom); the whole mesh when empty. Triangles and segments
+  // that reach into it are drawn, clipped at its edges.
+  std::optional<BoundingBox> window{};
 };
 
 // Triangles of one colour share one <path> (per region, or per alpha class). Throws
-// Error(kInvalidInput) for a width that is not a positive finite number.
+// Error(kInvalidInput) for a width that is not a positive finite number, or a window without a
+// positive finite width and height.
 [[nodiscard]] std::string format_svg(const Mesh& mesh, const SvgOptions& options = {});
 
 }  // namespace planemesh::io
