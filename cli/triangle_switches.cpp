@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <span>
 
 #include "planemesh/io/triangle_format.hpp"
@@ -271,7 +272,9 @@ std::optional<MeshSwitchPlan> take_mesh_switches(Arguments& args) {
   const TriangleSwitches& s = plan.switches;
 
   const bool explicit_mode = given(args, {"--refine"}) || given(args, {"--criterion"});
-  if (s.min_angle && explicit_mode) conflict(text, "the refinement (q)", "--refine/--criterion");
+  if ((s.min_angle || s.max_area) && explicit_mode) {
+    conflict(text, "the refinement (q, a)", "--refine/--criterion");
+  }
   if (s.min_angle && given(args, {"--min-angle"}))
     conflict(text, "the smallest angle (q)", "--min-angle");
   if (s.max_area && given(args, {"--max-area"})) conflict(text, "the area bound (a)", "--max-area");
@@ -339,7 +342,9 @@ void apply_mesh_switches(const MeshSwitchPlan& plan, MeshOptions& options) {
     options.boundary.recovery.method =
         s.split_segments ? RecoveryMethod::kSplit : RecoveryMethod::kSwap;
   }
-  if (plan.set_boundary) options.discretize.boundary_nodes = 0;
+  // The largest size gives each edge one sub-edge: only curves get the nodes their turning and
+  // the faithfulness of their chords need (a count of 0 new nodes would forbid those).
+  if (plan.set_boundary) options.discretize.size = std::numeric_limits<double>::max();
   if (plan.set_improve) options.improve.passes = 0;
   if (plan.set_renumber) options.renumber = RenumberMethod::kNone;
 }

@@ -90,6 +90,21 @@ TEST(CliTriangleSwitches, BareAAppliesTheRegionalBoundsOfTheFile) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(CliTriangleSwitches, CurvedDomainsKeepTheNodesTheirCurvesNeed) {
+  const auto dir = testing::scratch_dir("cli-switches-curved");
+  const auto domain = testing::source_dir() / "examples" / "curved_domain.json";
+  const auto run =
+      testing::run_command(testing::cli_path().string() + " mesh --quiet " + domain.string() +
+                           " --triangle-switches p -o " + (dir / "m.ele").string());
+  ASSERT_EQ(run.status, 0) << run.err;
+  const Mesh mesh = io::read_triangle_mesh(dir / "m.ele");
+  // Six domain vertices; the arcs, the B-spline and the elliptic arc get nodes, the straight
+  // bottom edge none, and without q nothing is added inside.
+  EXPECT_GT(mesh.vertex_count(), 6u);
+  for (const Point& p : mesh.points) EXPECT_FALSE(p.y == 0 && p.x > 0 && p.x < 10) << p.x;
+  std::filesystem::remove_all(dir);
+}
+
 TEST(CliTriangleSwitches, ConflictsAreUsageErrorsAndWriteNothing) {
   const auto dir = testing::scratch_dir("cli-switches-conflict");
   const auto poly = write_two_squares(dir);

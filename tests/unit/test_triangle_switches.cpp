@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -115,7 +116,8 @@ TEST(TriangleSwitches, MeshOptionsFollowTriangle) {
   EXPECT_EQ(*q.refine.max_area, 0.5);
   EXPECT_FALSE(q.refine.region_max_area);
   EXPECT_FALSE(q.refine.size_from_boundary);
-  EXPECT_EQ(q.discretize.boundary_nodes, 0u);
+  EXPECT_FALSE(q.discretize.boundary_nodes);
+  EXPECT_EQ(q.discretize.size, std::numeric_limits<double>::max());
   EXPECT_EQ(q.improve.passes, 0);
   EXPECT_EQ(q.renumber, RenumberMethod::kNone);
   EXPECT_EQ(q.boundary.recovery.method, RecoveryMethod::kSwap);
@@ -157,6 +159,7 @@ TEST(TriangleSwitches, AnOptionSettingWhatASwitchSetsIsRefused) {
            {{"--triangle-switches", "pq30", "--min-angle", "30"}, "--min-angle"},
            {{"--triangle-switches", "pa1", "--max-area", "2"}, "--max-area"},
            {{"--triangle-switches", "pq", "--criterion", "alpha"}, "--refine/--criterion"},
+           {{"--triangle-switches", "pa0.1", "--refine", "none"}, "--refine/--criterion"},
            {{"--triangle-switches", "pS5", "--max-inner-nodes", "9"}, "--max-inner-nodes"},
            {{"--triangle-switches", "ps", "--recovery", "swap"}, "--recovery swap"},
            {{"--triangle-switches", "pi", "--algorithm", "bowyer-watson"}, "--algorithm"},
