@@ -17,6 +17,9 @@ const char* const kConvertHelp =
     "options:\n"
     "  --msh-version V              Gmsh format version of .msh output: 4.1 or 2.2; default 4.1\n"
     "  --msh-binary                 binary .msh output; default ASCII\n"
+    "  --svg-colour NAME            .svg fill: region (a colour per sub-domain) or quality (a\n"
+    "                               ramp by the alpha coefficient, with a legend); default region\n"
+    "  --svg-window X0,Y0,X1,Y1     .svg shows only this part of the plane (a zoom)\n"
     "  --quiet                      no progress lines on stderr\n";
 
 int run_convert(Arguments& args) {

@@ -1,5 +1,6 @@
 #include "outputs.hpp"
 
+#include <cmath>
 #include <filesystem>
 
 #include "planemesh/io/stats_json.hpp"
@@ -14,6 +15,7 @@ namespace {
 // The writer settings of the run, kept here rather than passed along so that every command's
 // queue_outputs call applies them.
 io::GmshOptions msh_options;
+io::SvgOptions svg_options;
 
 bool is_triangle_pair(const std::filesystem::path& ext) {
   return ext == ".node" || ext == ".ele";
@@ -28,6 +30,32 @@ void take_output_options(Arguments& args) {
                               : io::GmshVersion::k41;
   }
   msh_options.binary = args.flag("--msh-binary");
+  if (auto v = args.value({"--svg-colour", "--svg-color"})) {
+    svg_options.colouring =
+        io::parse_svg_colouring(choice("--svg-colour", *v, {"region", "quality"}));
+  }
+  if (auto v = args.value({"--svg-window"})) {
+    double c[4] = {};
+    std::size_t at = 0;
+    for (int k = 0; k < 4; ++k) {
+      const std::size_t end = k < 3 ? v->find(',', at) : v->size();
+      std::size_t used = 0;
+      const std::string field = end == std::string::npos ? "" : v->substr(at, end - at);
+      try {
+        c[k] = std::stod(field, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (field.empty() || used != field.size() || !std::isfinite(c[k])) {
+        throw UsageError("option --svg-window needs XMIN,YMIN,XMAX,YMAX, not '" + *v + "'");
+      }
+      at = end + 1;
+    }
+    if (!(c[2] > c[0] && c[3] > c[1])) {
+      throw UsageError("option --svg-window needs XMIN < XMAX and YMIN < YMAX, not '" + *v + "'");
+    }
+    svg_options.window = BoundingBox{{c[0], c[1]}, {c[2], c[3]}};
+  }
 }
 
 void check_output_names(const std::vector<std::string>& outputs) {
@@ -63,7 +91,7 @@ void queue(io::OutputFiles& files, const std::vector<std::string>& outputs, cons
     } else if (ext == ".json") {
       files.add(path, result ? io::format_stats_json(*result) : io::format_stats_json(mesh));
     } else {
-      files.add(path, io::format_svg(mesh));
+      files.add(path, io::format_svg(mesh, svg_options));
     }
   }
 }
