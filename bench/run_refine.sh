@@ -136,7 +136,7 @@ side=$(side_of "$area")
 for angle in 20 30 33; do
   echo "min angle $angle, max area $area, $runs runs" >&2
   cmd_planemesh=("$planemesh" mesh "$domain.json" --size "$side" --min-angle "$angle"
-    --max-area "$area" --improve 0 --renumber none -o "$out/planemesh-$angle.ele")
+    --max-area "$area" --improve 0 --renumber none --verbose -o "$out/planemesh-$angle.ele")
   mesh_planemesh=$out/planemesh-$angle.ele
   cmd_cgal=("$cgal" "$boundary" --min-angle "$angle" --max-area "$area" -o "$out/cgal-$angle.ele")
   mesh_cgal=$out/cgal-$angle.ele
@@ -145,7 +145,7 @@ done
 
 echo "planemesh with its default improvement and renumbering, $runs runs" >&2
 cmd_planemesh_improved=("$planemesh" mesh "$domain.json" --size "$side" --min-angle 30
-  --max-area "$area" -o "$out/planemesh-improved.ele")
+  --max-area "$area" --verbose -o "$out/planemesh-improved.ele")
 mesh_planemesh_improved=$out/planemesh-improved.ele
 compare 30 planemesh_improved
 
@@ -167,7 +167,7 @@ for factor in 4 1 0.25; do
     continue
   fi
   cmd_planemesh=("$planemesh" mesh "$domain.json" --size "$(side_of "$a")" --min-angle 30
-    --max-area "$a" --improve 0 --renumber none -o "$out/scaling.ele")
+    --max-area "$a" --improve 0 --renumber none --verbose -o "$out/scaling.ele")
   mesh_planemesh=$out/scaling.ele
   compare "scaling-$a" planemesh
   sed -n "s/^planemesh scaling-$a /planemesh $a /p" "$results" >>"$scaling"

@@ -1,8 +1,9 @@
 // planemesh: the command-line front end of the library.
 //
 // Exit codes: 0 success; 1 the input cannot be meshed (unreadable file, invalid domain or points,
-// a limit reached); 2 a mistake in the command line; 3 an output file could not be written;
-// 4 an internal error (a bug: please report it with the input).
+// a built-in limit reached); 2 a mistake in the command line; 3 an output file could not be
+// written; 4 an internal error (a bug: please report it with the input); 5 a limit of the run was
+// reached (--time-limit, --max-nodes, or the machine's memory), nothing written.
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -29,7 +30,7 @@ constexpr const char* kUsage =
     "\n"
     "Run 'planemesh COMMAND --help' for the options of a command.\n"
     "Exit codes: 0 success, 1 input cannot be meshed, 2 command-line mistake, 3 output not\n"
-    "written, 4 internal error.\n";
+    "written, 4 internal error, 5 --time-limit, --max-nodes or the machine's memory reached.\n";
 
 int exit_code_of(planemesh::ErrorCode code) {
   switch (code) {
@@ -37,6 +38,8 @@ int exit_code_of(planemesh::ErrorCode code) {
       return 3;
     case planemesh::ErrorCode::kInternal:
       return 4;
+    case planemesh::ErrorCode::kResourceLimit:
+      return 5;
     default:
       return 1;
   }

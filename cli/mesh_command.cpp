@@ -3,13 +3,18 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
+#include <optional>
 #include <sstream>
 
 #include "commands.hpp"
 #include "outputs.hpp"
+#include "planemesh/delaunay.hpp"
 #include "planemesh/io/domain_json.hpp"
 #include "planemesh/io/domain_readers.hpp"
 #include "planemesh/io/output_files.hpp"
+#include "planemesh/io/svg_format.hpp"
+#include "planemesh/io/svg_outline.hpp"
 #include "planemesh/pipeline.hpp"
 #include "report.hpp"
 
@@ -75,7 +80,27 @@ const char* const kMeshHelp =
     "  --insertion-order NAME       brio, hilbert or random; default brio (also accepted as\n"
     "                               --order NAME)\n"
     "  --seed N                     seed of the random and brio orders; default 1\n"
-    "  --quiet                      no progress lines and no warnings on stderr\n";
+    "  --time-limit SECONDS         stop with an error (exit code 5, nothing written) when the\n"
+    "                               run takes longer; the message names the stage reached and\n"
+    "                               what it had done; default: none\n"
+    "  --max-nodes N                at most N nodes in the mesh: refuse early when the\n"
+    "                               refinement's estimate exceeds N (or the machine's memory),\n"
+    "                               stop with an error (exit code 5) when the mesh would get\n"
+    "                               node N + 1; default: none (--max-inner-nodes truncates\n"
+    "                               instead, with a warning)\n"
+    "  --dump-stages DIR            one SVG per stage into DIR (created if missing):\n"
+    "                               1-domain.svg, 2-boundary-nodes.svg, 3-delaunay.svg,\n"
+    "                               4-boundary-recovered.svg, 5-refined.svg (before the\n"
+    "                               obsolete triangles are removed), 6-obsolete-removed.svg,\n"
+    "                               7-improved.svg; numbered in order when a stage is off\n"
+    "  --quiet                      no progress and no warnings on stderr, only errors\n"
+    "  --verbose                    also the wall and CPU time of every stage and the\n"
+    "                               quality after every improvement pass\n"
+    "\n"
+    "On a terminal, refinement and improvement running longer than a second draw a progress\n"
+    "bar; otherwise one line per stage. Exit codes: 0 success, 1 input cannot be meshed, 2\n"
+    "command-line mistake, 3 output not written, 4 internal error, 5 --time-limit, --max-nodes\n"
+    "or the machine's memory reached.\n";
 
 namespace {
 
@@ -229,31 +254,135 @@ MeshOptions mesh_options(Arguments& args) {
   return options;
 }
 
+// How the run reports and what bounds it: --quiet, --verbose, --time-limit, --max-nodes and
+// --dump-stages.
+struct RunSettings {
+  Reporter::Level level = Reporter::Level::kNormal;
+  RunLimits limits;
+  std::optional<std::filesystem::path> dump_stages;
+};
+
+RunSettings run_settings(Arguments& args, std::chrono::steady_clock::time_point start) {
+  RunSettings settings;
+  const bool quiet = args.flag("--quiet");
+  const bool verbose = args.flag("--verbose");
+  if (quiet && verbose) throw UsageError("options --quiet and --verbose exclude each other");
+  settings.level = quiet     ? Reporter::Level::kQuiet
+                   : verbose ? Reporter::Level::kVerbose
+                             : Reporter::Level::kNormal;
+  if (auto v = args.value({"--time-limit"})) {
+    settings.limits.time_limit_seconds = parse_positive("--time-limit", *v);
+    settings.limits.time_origin = start;
+  }
+  if (auto v = args.value({"--max-nodes"})) {
+    settings.limits.max_nodes = parse_unsigned("--max-nodes", *v);
+    if (settings.limits.max_nodes < 3) throw UsageError("option --max-nodes needs at least 3");
+  }
+  if (auto v = args.value({"--dump-stages"})) {
+    if (v->empty()) throw UsageError("option --dump-stages needs a directory");
+    settings.dump_stages = *v;
+  }
+  return settings;
+}
+
+// The pictures of --dump-stages, named after what each shows, in the order the stages run.
+std::optional<std::string> stage_picture_name(StageId id) {
+  switch (id) {
+    case StageId::kDomain:
+      return "domain";
+    case StageId::kBoundaryNodes:
+      return "boundary-nodes";
+    case StageId::kDelaunay:
+      return "delaunay";
+    case StageId::kRecovery:
+      return "boundary-recovered";
+    case StageId::kRefinement:
+      return "refined";
+    case StageId::kObsoleteRemoved:
+      return "obsolete-removed";
+    case StageId::kImprovement:
+      return "improved";
+    case StageId::kRenumbering:
+    case StageId::kCurvilinear:
+      return std::nullopt;  // the same picture as the last one
+  }
+  return std::nullopt;
+}
+
+std::string stage_picture(const StageSnapshot& stage) {
+  if (stage.id == StageId::kDomain) return io::format_svg_domain(stage.domain);
+  if (stage.id == StageId::kBoundaryNodes)
+    return io::format_svg_boundary_nodes(*stage.boundary_nodes);
+  const BoundaryTriangulation& triangulation = *stage.triangulation;
+  Mesh mesh = to_mesh(triangulation.mesh);
+  io::SvgOptions options;
+  if (stage.id == StageId::kDelaunay) {
+    // Segments are no edges yet: the nodes alone show what the triangulation joined.
+    options.show_vertices = true;
+  } else {
+    for (const ConstraintSegment& s : triangulation.segments) mesh.segments.push_back({s.a, s.b});
+  }
+  return io::format_svg(mesh, options);
+}
+
+// Stage lines and the progress bar on stderr, and the pictures of --dump-stages.
+MeshObserver make_observer(const Reporter& report, ProgressBar& bar, io::OutputFiles& pictures,
+                           const std::optional<std::filesystem::path>& dump_stages) {
+  MeshObserver observer;
+  if (!report.quiet()) observer.on_progress = [&bar](const StageProgress& p) { bar.update(p); };
+  auto count = std::make_shared<int>(0);
+  observer.on_stage_end = [&report, &bar, &pictures, dump_stages,
+                           count](const StageSnapshot& stage) {
+    bar.clear();
+    const StageReport& r = stage.report;
+    char line[192];
+    if (report.verbose()) {
+      std::snprintf(line, sizeof line,
+                    "  %-28s %8.3f s  %9zu vertices %10zu triangles  (cpu %.3f s)", r.stage.c_str(),
+                    r.seconds, r.vertices, r.triangles, r.cpu_seconds);
+    } else {
+      std::snprintf(line, sizeof line, "  %-28s %9zu vertices %10zu triangles", r.stage.c_str(),
+                    r.vertices, r.triangles);
+    }
+    report.info(line);
+    if (!dump_stages) return;
+    const auto name = stage_picture_name(stage.id);
+    if (!name) return;
+    pictures.add(*dump_stages / (std::to_string(++*count) + "-" + *name + ".svg"),
+                 stage_picture(stage));
+  };
+  return observer;
+}
+
 }  // namespace
 
 int run_mesh(Arguments& args) {
-  const bool quiet = args.flag("--quiet");
+  const auto start = std::chrono::steady_clock::now();
+  const RunSettings settings = run_settings(args, start);
   const auto outputs = args.values({"-o", "--output"});
-  const MeshOptions options = mesh_options(args);
+  MeshOptions options = mesh_options(args);
   const auto inputs = args.positionals();
   if (inputs.size() != 1) throw UsageError("planemesh mesh takes exactly one DOMAIN file");
   check_output_names(outputs);
-  const Reporter report(quiet);
+  const Reporter report(settings.level);
+  ProgressBar bar(!report.quiet());
+  io::OutputFiles files;
+  options.limits = settings.limits;
+  options.observer = make_observer(report, bar, files, settings.dump_stages);
 
-  const auto start = std::chrono::steady_clock::now();
   DomainInput input = read_domain(inputs[0]);
   report.diagnostics(input.diagnostics);
   report.info("read " + std::to_string(input.domain.vertices.size()) + " vertices and " +
               std::to_string(input.domain.edges.size()) + " edges from " + inputs[0]);
-  MeshResult result = generate(input.domain, options);
+  MeshResult result = [&] {
+    try {
+      return generate(input.domain, options);
+    } catch (...) {
+      bar.clear();
+      throw;
+    }
+  }();
   report.diagnostics(result.diagnostics);
-  for (const StageReport& stage : result.stages) {
-    char line[192];
-    std::snprintf(line, sizeof line, "  %-28s %8.3f s  %9zu vertices %10zu triangles  (cpu %.3f s)",
-                  stage.stage.c_str(), stage.seconds, stage.vertices, stage.triangles,
-                  stage.cpu_seconds);
-    report.info(line);
-  }
   const ImproveStats& improvement = result.improvement;
   for (std::size_t i = 0; i <= improvement.passes.size() && !improvement.passes.empty(); ++i) {
     const PassReport& pass = i == 0 ? improvement.initial : improvement.passes[i - 1];
@@ -264,21 +393,28 @@ int run_mesh(Arguments& args) {
                   ">= 8: %zu",
                   label.c_str(), pass.min_alpha, pass.mean_alpha, pass.min_angle, pass.low_degree,
                   pass.high_degree);
-    report.info(line);
+    report.detail(line);
   }
   if (options.order == 2) {
     const CurvilinearStats& c = result.curvilinear;
-    report.info("6-node triangles: " + std::to_string(c.midside_nodes) + " mid-side nodes, " +
-                std::to_string(c.curved_midside_nodes) + " on curves, " +
-                std::to_string(c.moved_midside_nodes) + " moved toward their chord");
+    report.detail("6-node triangles: " + std::to_string(c.midside_nodes) + " mid-side nodes, " +
+                  std::to_string(c.curved_midside_nodes) + " on curves, " +
+                  std::to_string(c.moved_midside_nodes) + " moved toward their chord");
   }
   const RenumberStats& numbering = result.renumbering;
   report.info("matrix bandwidth " + std::to_string(numbering.before.bandwidth) + " -> " +
               std::to_string(numbering.after.bandwidth) + ", profile " +
               std::to_string(numbering.before.profile) + " -> " +
               std::to_string(numbering.after.profile));
-  io::OutputFiles files;
   queue_outputs(files, outputs, result, input.first_index);
+  if (settings.dump_stages) {
+    std::error_code error;
+    std::filesystem::create_directories(*settings.dump_stages, error);
+    if (error) {
+      throw Error(ErrorCode::kIo, "cannot create the directory '" + settings.dump_stages->string() +
+                                      "': " + error.message());
+    }
+  }
   files.commit();
   const double total =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

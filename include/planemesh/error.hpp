@@ -14,7 +14,8 @@ enum class ErrorCode {
   kInvalidInput,   // input values out of range (NaN, non-positive weight, bad option value)
   kInvalidDomain,  // the domain breaks the rules of a planar domain (crossing edges, ...)
   kDegenerate,     // input without a 2-D answer (all points collinear, fewer than 3 points)
-  kLimitReached,   // a node, iteration or time limit was reached
+  kLimitReached,   // a built-in node or iteration limit was reached
+  kResourceLimit,  // a limit the caller set (time, node count) or the machine's memory
   kIo,             // a file could not be opened or written
   kInternal,       // an invariant failed: a bug, never expected on any input
 };

@@ -63,6 +63,7 @@
 #include <vector>
 
 #include "planemesh/domain.hpp"
+#include "planemesh/monitor.hpp"
 #include "planemesh/recover.hpp"
 
 namespace planemesh {
@@ -154,8 +155,10 @@ struct ImproveStats {
 
 // Improves `boundary` in place (see the header comment); `domain` gives the curves for
 // slide_on_curves (segment edge ids refer to it). Throws Error(kInvalidInput) for options out
-// of range, or when sliding is asked for and a segment names an edge the domain lacks.
+// of range, or when sliding is asked for and a segment names an edge the domain lacks. A monitor
+// (monitor.hpp) hears after every sweep, enforces the time limit there and the node limit after
+// every pass.
 ImproveStats improve_mesh(BoundaryTriangulation& boundary, const Domain& domain,
-                          const ImproveOptions& options = {});
+                          const ImproveOptions& options = {}, StageMonitor* monitor = nullptr);
 
 }  // namespace planemesh

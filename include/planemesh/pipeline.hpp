@@ -4,14 +4,20 @@
 //   repair_domain            tolerated slips of input files, as warnings       (repair.hpp)
 //   validate                 the rules of a planar domain, all violations      (domain.hpp)
 //   discretize               boundary nodes, weighted and graded (§3)           (discretize.hpp)
-//   triangulate_boundary     Delaunay triangulation + boundary recovery (§4)    (recover.hpp)
+//   triangulate_boundary_nodes  Delaunay triangulation of the boundary (§4.1)   (recover.hpp)
+//   recover_boundary         boundary recovery (§4.3)                           (recover.hpp)
 //   refine                   inner nodes by a criterion, or guaranteed angles (§5) (refine.hpp)
 //   remove_obsolete_triangles  holes and outside removed, sub-domain labels (§4.4) (regions.hpp)
 //   improve_mesh             smoothing, swapping, topological clean-up (§6)     (improve.hpp)
 //   renumber                 node order for a solver's matrix (§7)              (renumber.hpp)
 //   make_quadratic           6-node triangles that follow curves (§9), order 2  (curvilinear.hpp)
+//
+// MeshOptions::observer hears the progress of the long stages and the end of every stage, with
+// read access to what exists then; MeshOptions::limits bounds time and nodes. Neither changes
+// the mesh: the output is the same bytes with and without them.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -21,11 +27,53 @@
 #include "planemesh/error.hpp"
 #include "planemesh/improve.hpp"
 #include "planemesh/mesh.hpp"
+#include "planemesh/monitor.hpp"
 #include "planemesh/recover.hpp"
 #include "planemesh/refine.hpp"
 #include "planemesh/renumber.hpp"
 
 namespace planemesh {
+
+struct StageReport {
+  std::string stage;
+  double seconds = 0.0;  // wall clock
+  std::size_t vertices = 0;
+  std::size_t triangles = 0;
+  // Processor time of the process during the stage: on a shared machine the steadier figure.
+  double cpu_seconds = 0.0;
+};
+
+// The stages in the order generate() runs them. Refinement runs before the obsolete triangles
+// are removed (see refine.hpp), so its snapshot still holds the enclosing rectangle's triangles.
+enum class StageId : std::uint8_t {
+  kDomain,           // repaired and validated
+  kBoundaryNodes,    // discretised
+  kDelaunay,         // Delaunay triangulation of the boundary nodes, segments not yet edges
+  kRecovery,         // every segment an edge, constrained
+  kRefinement,       // not with RefineMode::kNone
+  kObsoleteRemoved,  // holes and outside gone
+  kImprovement,      // when enabled
+  kRenumbering,
+  kCurvilinear,  // order 2 only
+};
+
+// What exists at the end of a stage; the pointers are valid during the callback only.
+struct StageSnapshot {
+  StageId id;
+  const StageReport& report;
+  const Domain& domain;      // as repaired, the one the stages mesh
+  const Subdivision& faces;  // its faces: the triangles' region labels are face ids
+  const Discretization* boundary_nodes = nullptr;        // from kBoundaryNodes on
+  const BoundaryTriangulation* triangulation = nullptr;  // kDelaunay to kImprovement
+  const Mesh* mesh = nullptr;                            // kRenumbering and kCurvilinear
+};
+
+struct MeshObserver {
+  // Refinement (nodes against the estimate), boundary recovery (segments) and improvement
+  // (sweeps, pass of passes), every StageMonitor::kInterval iterations or sweep.
+  std::function<void(const StageProgress&)> on_progress;
+  std::function<void(const StageSnapshot&)> on_stage_end;
+};
 
 struct MeshOptions {
   DiscretizeOptions discretize{};
@@ -42,15 +90,8 @@ struct MeshOptions {
   // curves, made after renumbering (which numbers the corner nodes only).
   int order = 1;
   CurvilinearOptions curvilinear{};
-};
-
-struct StageReport {
-  std::string stage;
-  double seconds = 0.0;  // wall clock
-  std::size_t vertices = 0;
-  std::size_t triangles = 0;
-  // Processor time of the process during the stage: on a shared machine the steadier figure.
-  double cpu_seconds = 0.0;
+  MeshObserver observer{};  // empty: nothing is called
+  RunLimits limits{};       // none by default
 };
 
 struct MeshResult {
@@ -65,8 +106,9 @@ struct MeshResult {
 };
 
 // Runs every stage. Throws Error(kInvalidDomain) with every violation when the domain is
-// invalid, Error(kInvalidInput) for an order other than 1 or 2, and the errors of the stages
-// otherwise.
+// invalid, Error(kInvalidInput) for an order other than 1 or 2, Error(kResourceLimit) when a
+// limit of options.limits is reached (the message names the stage and what it had done), and
+// the errors of the stages otherwise.
 [[nodiscard]] MeshResult generate(const Domain& domain, const MeshOptions& options = {});
 
 }  // namespace planemesh

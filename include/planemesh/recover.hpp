@@ -14,6 +14,7 @@
 #include "planemesh/delaunay.hpp"
 #include "planemesh/domain.hpp"
 #include "planemesh/error.hpp"
+#include "planemesh/monitor.hpp"
 #include "planemesh/triangulation.hpp"
 
 namespace planemesh {
@@ -67,9 +68,19 @@ struct BoundaryTriangulation {
   Diagnostics diagnostics;
 };
 
-// Triangulates the nodes of `boundary` and recovers its segments.
+// Triangulates the nodes of `boundary` and recovers its segments: the two steps below.
 [[nodiscard]] BoundaryTriangulation triangulate_boundary(const Domain& domain,
                                                          const Discretization& boundary,
                                                          const BoundaryOptions& options = {});
+
+// The Delaunay triangulation of the boundary nodes in the enclosing rectangle; `segments` lists
+// the boundary segments, which are not edges of the mesh yet, nor constrained.
+[[nodiscard]] BoundaryTriangulation triangulate_boundary_nodes(const Discretization& boundary,
+                                                               const DelaunayOptions& options = {});
+
+// Recovers every segment of `triangulation` (from triangulate_boundary_nodes) and constrains it;
+// split nodes lie on the curves of `domain`. A monitor gets progress and enforces the time limit.
+void recover_boundary(BoundaryTriangulation& triangulation, const Domain& domain,
+                      const RecoveryOptions& options = {}, StageMonitor* monitor = nullptr);
 
 }  // namespace planemesh

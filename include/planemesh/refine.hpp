@@ -26,6 +26,7 @@
 #include <optional>
 
 #include "planemesh/domain.hpp"
+#include "planemesh/monitor.hpp"
 #include "planemesh/quality.hpp"
 #include "planemesh/recover.hpp"
 
@@ -85,6 +86,9 @@ struct RefineStats {
   std::size_t left_cancelled = 0;
   std::size_t left_by_limit = 0;
   bool node_limit_reached = false;
+  // Guaranteed mode with a monitor: the node count expected before the loop (0: none, when
+  // only angles refine). See refine() and monitor.hpp.
+  std::size_t estimated_nodes = 0;
   double seconds = 0.0;
 };
 
@@ -96,8 +100,11 @@ struct RefineStats {
 
 // Refines the filled sub-domains of `boundary` (as triangulate_boundary returned it, enclosing
 // rectangle included). Segments split on the way replace the originals in boundary.segments.
-// Throws Error(kInvalidInput) for options out of range.
+// Throws Error(kInvalidInput) for options out of range. With a monitor: progress in nodes added
+// against an estimate, the time limit, and the node limit, which is checked against the
+// estimate before the loop (the domain's area over the area bounds, see estimated_nodes) and
+// before every new node (Error(kResourceLimit)).
 RefineStats refine(BoundaryTriangulation& boundary, const Domain& domain, const Subdivision& faces,
-                   const RefineOptions& options = {});
+                   const RefineOptions& options = {}, StageMonitor* monitor = nullptr);
 
 }  // namespace planemesh

@@ -32,6 +32,8 @@ const char* to_string(ErrorCode code) {
       return "degenerate input";
     case ErrorCode::kLimitReached:
       return "limit reached";
+    case ErrorCode::kResourceLimit:
+      return "resource limit";
     case ErrorCode::kIo:
       return "i/o error";
     case ErrorCode::kInternal:

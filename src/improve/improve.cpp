@@ -231,18 +231,57 @@ PassReport measure(const Context& context) {
   return report;
 }
 
-PassReport run_pass(Context& context, SmoothingMethod smoothing) {
+int sweeps_per_pass(const ImproveOptions& options) {
+  return (options.cleanup ? 3 : 0) + (options.smooth ? 1 : 0) + (options.swap ? 1 : 0) +
+         (options.smooth && options.swap ? 1 : 0);
+}
+
+// Where the passes are, for progress reports and the time limit: a sweep is O(n), so checking
+// between sweeps costs nothing and overshoots the limit by one sweep at most.
+struct PassProgress {
+  StageMonitor* monitor = nullptr;
+  int pass = 0;  // from 1
+  int passes = 0;
+  std::size_t sweeps_done = 0;
+
+  void sweep_done(const Context& context) {
+    ++sweeps_done;
+    if (!monitor) return;
+    const std::size_t per_pass = static_cast<std::size_t>(sweeps_per_pass(context.options));
+    monitor->checkpoint({.stage = "improvement",
+                         .done = sweeps_done,
+                         .total = per_pass * static_cast<std::size_t>(passes),
+                         .unit = "sweeps",
+                         .nodes = context.mesh.vertex_count() - context.removed.size(),
+                         .pass = pass,
+                         .passes = passes});
+  }
+};
+
+PassReport run_pass(Context& context, SmoothingMethod smoothing, PassProgress& progress) {
   const ImproveOptions& options = context.options;
   const auto start = Clock::now();
   std::size_t removed = 0, inserted = 0, balanced = 0, moved = 0, swapped = 0;
   if (options.cleanup) {
     removed = improve::remove_sparse_nodes(context);
+    progress.sweep_done(context);
     inserted = improve::split_dense_nodes(context);
+    progress.sweep_done(context);
     balanced = improve::balance_degrees(context);
+    progress.sweep_done(context);
   }
-  if (options.smooth) moved += improve::smooth_nodes(context, smoothing);
-  if (options.swap) swapped = improve::swap_edges(context);
-  if (options.smooth && options.swap) moved += improve::smooth_nodes(context, smoothing);
+  if (options.smooth) {
+    moved += improve::smooth_nodes(context, smoothing);
+    progress.sweep_done(context);
+  }
+  if (options.swap) {
+    swapped = improve::swap_edges(context);
+    progress.sweep_done(context);
+  }
+  if (options.smooth && options.swap) {
+    moved += improve::smooth_nodes(context, smoothing);
+    progress.sweep_done(context);
+  }
   const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
   PassReport report = measure(context);
   report.moved = moved;
@@ -281,7 +320,7 @@ void compact(Context& context, BoundaryTriangulation& boundary) {
 }  // namespace
 
 ImproveStats improve_mesh(BoundaryTriangulation& boundary, const Domain& domain,
-                          const ImproveOptions& options) {
+                          const ImproveOptions& options, StageMonitor* monitor) {
   check_options(options);
   const auto start = Clock::now();
   Context context{boundary.mesh, boundary.segments, domain, options};
@@ -294,10 +333,13 @@ ImproveStats improve_mesh(BoundaryTriangulation& boundary, const Domain& domain,
   const int limit = options.until_stable ? options.max_passes_until_stable : options.passes;
   double previous_mean = stats.initial.mean_alpha;
   bool closing = false;
+  PassProgress progress{monitor, 0, limit};
   for (int pass = 0; pass < limit; ++pass) {
     const bool last = closing || pass + 1 == limit;
+    progress.pass = pass + 1;
     const PassReport& report = stats.passes.emplace_back(
-        run_pass(context, last ? options.final_smoothing : options.smoothing));
+        run_pass(context, last ? options.final_smoothing : options.smoothing, progress));
+    if (monitor) monitor->check_nodes(report.vertices, "improvement");
     if (closing) break;
     if (options.until_stable) {
       const bool changed = report.moved + report.swapped + report.balanced + report.removed_nodes +

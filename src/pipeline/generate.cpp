@@ -153,6 +153,7 @@ MeshResult generate(const Domain& input, const MeshOptions& options) {
   }
   MeshResult result;
   Stopwatch start;
+  StageMonitor monitor(options.observer.on_progress, options.limits, start.wall);
   RepairResult repaired = repair_domain(input);
   append(result.diagnostics, repaired.diagnostics);
   const Domain& domain = repaired.domain;
@@ -172,38 +173,64 @@ MeshResult generate(const Domain& input, const MeshOptions& options) {
          << ", " << region.seed.y << ") lies outside every region: ignored";
     result.diagnostics.push_back({Diagnostic::Level::kWarning, text.str()});
   }
-  result.stages.push_back(stage_report(start, "domain", domain.vertices.size(), 0));
+  const Discretization* nodes_so_far = nullptr;
+  const BoundaryTriangulation* triangulation_so_far = nullptr;
+  // Records the stage and shows the observer what exists now.
+  const auto stage_done = [&](StageId id, const Stopwatch& since, std::string name,
+                              std::size_t vertices, std::size_t triangles,
+                              const Mesh* mesh = nullptr) {
+    result.stages.push_back(stage_report(since, std::move(name), vertices, triangles));
+    if (options.observer.on_stage_end) {
+      options.observer.on_stage_end({id, result.stages.back(), domain, result.faces, nodes_so_far,
+                                     triangulation_so_far, mesh});
+    }
+  };
+  stage_done(StageId::kDomain, start, "domain", domain.vertices.size(), 0);
 
+  monitor.check_time_before("boundary discretisation");
   start = Stopwatch{};
   const Discretization boundary_nodes = discretize(domain, result.faces, options.discretize);
   append(result.diagnostics, boundary_nodes.diagnostics);
-  result.stages.push_back(stage_report(start, "boundary nodes", boundary_nodes.nodes.size(), 0));
+  monitor.check_nodes(boundary_nodes.nodes.size(), "boundary discretisation");
+  nodes_so_far = &boundary_nodes;
+  stage_done(StageId::kBoundaryNodes, start, "boundary nodes", boundary_nodes.nodes.size(), 0);
 
+  monitor.check_time_before("Delaunay triangulation");
   start = Stopwatch{};
-  BoundaryTriangulation boundary = triangulate_boundary(domain, boundary_nodes, options.boundary);
+  BoundaryTriangulation boundary =
+      triangulate_boundary_nodes(boundary_nodes, options.boundary.delaunay);
   append(result.diagnostics, boundary.diagnostics);
-  result.stages.push_back(stage_report(start, "triangulation and recovery",
-                                       boundary.mesh.vertex_count(),
-                                       boundary.mesh.live_triangle_count()));
+  triangulation_so_far = &boundary;
+  const auto mesh_stage_done = [&](StageId id, const Stopwatch& since, std::string name) {
+    stage_done(id, since, std::move(name), boundary.mesh.vertex_count(),
+               boundary.mesh.live_triangle_count());
+  };
+  mesh_stage_done(StageId::kDelaunay, start, "delaunay triangulation");
+
+  monitor.check_time_before("boundary recovery");
+  start = Stopwatch{};
+  recover_boundary(boundary, domain, options.boundary.recovery, &monitor);
+  monitor.check_nodes(boundary.mesh.vertex_count() - 4, "boundary recovery");
+  mesh_stage_done(StageId::kRecovery, start, "boundary recovery");
 
   if (options.refine.mode != RefineMode::kNone) {
+    monitor.check_time_before("refinement");
     start = Stopwatch{};
     RefineOptions refine_options = options.refine;
     refine_options.retriangulation = options.boundary.delaunay.retriangulation;
-    result.refinement = refine(boundary, domain, result.faces, refine_options);
+    result.refinement = refine(boundary, domain, result.faces, refine_options, &monitor);
     report_refinement(result.refinement, refine_options, result.diagnostics);
-    result.stages.push_back(stage_report(start, "refinement", boundary.mesh.vertex_count(),
-                                         boundary.mesh.live_triangle_count()));
+    mesh_stage_done(StageId::kRefinement, start, "refinement");
   }
 
+  monitor.check_time_before("removal of obsolete triangles");
   start = Stopwatch{};
   (void)remove_obsolete_triangles(boundary, result.faces);
-  result.stages.push_back(stage_report(start, "obsolete triangles removed",
-                                       boundary.mesh.vertex_count(),
-                                       boundary.mesh.live_triangle_count()));
+  mesh_stage_done(StageId::kObsoleteRemoved, start, "obsolete triangles removed");
 
   if (options.refine.mode != RefineMode::kNone &&
       (options.improve.until_stable || options.improve.passes > 0)) {
+    monitor.check_time_before("improvement");
     start = Stopwatch{};
     ImproveOptions improve_options = options.improve;
     if (options.refine.mode == RefineMode::kGuaranteed) {
@@ -211,11 +238,12 @@ MeshResult generate(const Domain& input, const MeshOptions& options) {
           std::max(improve_options.min_angle_degrees, options.refine.min_angle_degrees);
       improve_area_bounds(improve_options, options.refine, domain, result.faces);
     }
-    result.improvement = improve_mesh(boundary, domain, improve_options);
-    result.stages.push_back(stage_report(start, "improvement", boundary.mesh.vertex_count(),
-                                         boundary.mesh.live_triangle_count()));
+    result.improvement = improve_mesh(boundary, domain, improve_options, &monitor);
+    mesh_stage_done(StageId::kImprovement, start, "improvement");
   }
+  triangulation_so_far = nullptr;
 
+  monitor.check_time_before("renumbering");
   result.mesh = to_mesh(boundary.mesh);
   add_segments(result.mesh, boundary, domain);
   restore_input_numbering(result.mesh, repaired, input.vertices.size());
@@ -226,16 +254,17 @@ MeshResult generate(const Domain& input, const MeshOptions& options) {
     order_added_nodes(result.mesh, input.vertices.size());
   }
   result.renumbering = renumber(result.mesh, options.renumber);
-  result.stages.push_back(
-      stage_report(start, "renumbering", result.mesh.vertex_count(), result.mesh.triangle_count()));
+  stage_done(StageId::kRenumbering, start, "renumbering", result.mesh.vertex_count(),
+             result.mesh.triangle_count(), &result.mesh);
 
   if (options.order == 2) {
+    monitor.check_time_before("curvilinear elements");
     start = Stopwatch{};
     CurvilinearResult curvilinear = make_quadratic(result.mesh, domain, options.curvilinear);
     append(result.diagnostics, curvilinear.diagnostics);
     result.curvilinear = curvilinear.stats;
-    result.stages.push_back(stage_report(start, "curvilinear elements", result.mesh.vertex_count(),
-                                         result.mesh.triangle_count()));
+    stage_done(StageId::kCurvilinear, start, "curvilinear elements", result.mesh.vertex_count(),
+               result.mesh.triangle_count(), &result.mesh);
   }
   return result;
 }

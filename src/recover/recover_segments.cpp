@@ -123,8 +123,17 @@ bool strictly_convex_flip(const Triangulation& mesh, HalfEdge h) {
   return mesh.orient(a, b, d) == Sign::kPositive && mesh.orient(d, c, a) == Sign::kPositive;
 }
 
+StageProgress recovery_progress(const Triangulation& mesh, std::size_t done, std::size_t total) {
+  return {.stage = "boundary recovery",
+          .done = done,
+          .total = total,
+          .unit = "segments",
+          .nodes = mesh.vertex_count() - 4};
+}
+
 void recover_by_swaps(Triangulation& mesh, const ConstraintSegment& s, RecoveryStats& stats,
-                      std::vector<TriangleId>& touched) {
+                      std::vector<TriangleId>& touched, std::size_t recovered,
+                      StageMonitor* monitor) {
   const auto crossed = crossing_edges(mesh, s);
   std::deque<std::pair<VertexId, VertexId>> queue(crossed.begin(), crossed.end());
   const std::size_t limit = 16 * (crossed.size() + 4) * (crossed.size() + 4);
@@ -132,6 +141,8 @@ void recover_by_swaps(Triangulation& mesh, const ConstraintSegment& s, RecoveryS
     if (round > limit)
       throw Error(ErrorCode::kInternal,
                   "recovery by swapping did not finish for " + describe_segment(mesh, s));
+    if (monitor && monitor->due())
+      monitor->checkpoint(recovery_progress(mesh, recovered, stats.segments));
     const auto [u, w] = queue.front();
     queue.pop_front();
     const HalfEdge h = find_half_edge(mesh, u, w);
@@ -167,7 +178,13 @@ VertexId split_segment(Triangulation& mesh, PointInserter& inserter, const Const
 
 std::uint64_t restore_delaunay(Triangulation& mesh, std::vector<HalfEdge>& stack) {
   std::uint64_t flips = 0;
+  const std::uint64_t vertices = mesh.vertex_count();
+  const std::uint64_t limit = vertices * vertices / 2 + 1024;
   while (!stack.empty()) {
+    if (flips > limit)
+      throw Error(ErrorCode::kInternal, "restoring the Delaunay property took more than " +
+                                            std::to_string(limit) + " flips on " +
+                                            std::to_string(vertices) + " vertices");
     const HalfEdge h = stack.back();
     stack.pop_back();
     const TriangleId t = triangle_of(h);
@@ -190,7 +207,7 @@ std::uint64_t restore_delaunay(Triangulation& mesh, std::vector<HalfEdge>& stack
 
 RecoveryStats recover_segments(Triangulation& mesh, std::vector<ConstraintSegment>& segments,
                                const CurvePointFunction& curve_point,
-                               const RecoveryOptions& options) {
+                               const RecoveryOptions& options, StageMonitor* monitor) {
   const auto start = std::chrono::steady_clock::now();
   RecoveryStats stats;
   stats.segments = segments.size();
@@ -206,6 +223,8 @@ RecoveryStats recover_segments(Triangulation& mesh, std::vector<ConstraintSegmen
   std::vector<Work> stack;
   for (auto it = segments.rbegin(); it != segments.rend(); ++it) stack.push_back({*it, 0});
   while (!stack.empty()) {
+    if (monitor && monitor->due())
+      monitor->checkpoint(recovery_progress(mesh, recovered.size(), segments.size()));
     const Work work = stack.back();
     stack.pop_back();
     const ConstraintSegment& s = work.segment;
@@ -213,7 +232,7 @@ RecoveryStats recover_segments(Triangulation& mesh, std::vector<ConstraintSegmen
     if (h == kInvalid) {
       if (work.depth == 0) ++stats.missing;
       if (options.method == RecoveryMethod::kSwap) {
-        recover_by_swaps(mesh, s, stats, touched);
+        recover_by_swaps(mesh, s, stats, touched, recovered.size(), monitor);
         h = find_half_edge(mesh, s.a, s.b);
       } else {
         if (work.depth >= options.max_split_depth) {

@@ -4,6 +4,7 @@
 #include <functional>
 #include <vector>
 
+#include "planemesh/monitor.hpp"
 #include "planemesh/recover.hpp"
 #include "planemesh/triangulation.hpp"
 
@@ -18,13 +19,16 @@ using CurvePointFunction = std::function<Point(const ConstraintSegment&, double 
 // then lists the halves instead. With kSwap the edges crossing a missing segment are flipped away
 // in the order of Fig. 16; no vertex is added. Throws Error(kInvalidDomain) when a segment runs
 // exactly through a vertex or crosses another segment (which a validated domain never does), and
-// Error(kLimitReached) when splitting would exceed `max_split_depth`.
+// Error(kLimitReached) when splitting would exceed `max_split_depth`. A monitor gets the progress
+// in segments and enforces the time limit.
 RecoveryStats recover_segments(Triangulation& mesh, std::vector<ConstraintSegment>& segments,
                                const CurvePointFunction& curve_point,
-                               const RecoveryOptions& options);
+                               const RecoveryOptions& options, StageMonitor* monitor = nullptr);
 
 // Flips every unconstrained edge that fails the incircle test, starting from the half-edges in
 // `stack`, until all edges reachable that way are locally Delaunay. Returns the number of flips.
+// Lawson flips terminate (each raises the triangulation's lifted surface), after at most one
+// flip per pair of vertices; more is Error(kInternal).
 std::uint64_t restore_delaunay(Triangulation& mesh, std::vector<HalfEdge>& stack);
 
 }  // namespace planemesh

@@ -1,6 +1,6 @@
 // Delaunay triangulation of the boundary nodes inside the enclosing rectangle, then recovery of
-// every boundary segment. Split nodes are placed on the domain edge's curve at the mean parameter
-// of the segment's ends.
+// every boundary segment, as two steps that generate() reports apart. Split nodes are placed on the
+// domain edge's curve at the mean parameter of the segment's ends.
 #include <chrono>
 #include <sstream>
 
@@ -12,8 +12,8 @@
 
 namespace planemesh {
 
-BoundaryTriangulation triangulate_boundary(const Domain& domain, const Discretization& boundary,
-                                           const BoundaryOptions& options) {
+BoundaryTriangulation triangulate_boundary_nodes(const Discretization& boundary,
+                                                 const DelaunayOptions& options) {
   BoundaryTriangulation result;
   Triangulation& mesh = result.mesh;
   if (boundary.nodes.size() < 3) {
@@ -31,10 +31,8 @@ BoundaryTriangulation triangulate_boundary(const Domain& domain, const Discretiz
     mesh.add_vertex(node.position, node.weight, flags);
   }
   result.first_corner = add_enclosing_rectangle(mesh, box);
-  const std::vector<VertexId> order =
-      insertion_order(positions, options.delaunay.order, options.delaunay.seed);
-  insert_vertices(mesh, order, result.first_corner, options.delaunay, result.delaunay,
-                  result.merged);
+  const std::vector<VertexId> order = insertion_order(positions, options.order, options.seed);
+  insert_vertices(mesh, order, result.first_corner, options, result.delaunay, result.merged);
   result.delaunay.insert_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   for (const DuplicatePoint& d : result.merged) {
@@ -56,12 +54,22 @@ BoundaryTriangulation triangulate_boundary(const Domain& domain, const Discretiz
     if (a == b) continue;
     result.segments.push_back({a, b, s.edge, s.s_first, s.s_second});
   }
+  return result;
+}
 
+void recover_boundary(BoundaryTriangulation& result, const Domain& domain,
+                      const RecoveryOptions& options, StageMonitor* monitor) {
   std::vector<Curve> curves;
   curves.reserve(domain.edges.size());
   for (EdgeId e = 0; e < domain.edges.size(); ++e) curves.push_back(domain.curve(e));
   auto curve_point = [&](const ConstraintSegment& s, double t) { return curves[s.edge].point(t); };
-  result.recovery = recover_segments(mesh, result.segments, curve_point, options.recovery);
+  result.recovery = recover_segments(result.mesh, result.segments, curve_point, options, monitor);
+}
+
+BoundaryTriangulation triangulate_boundary(const Domain& domain, const Discretization& boundary,
+                                           const BoundaryOptions& options) {
+  BoundaryTriangulation result = triangulate_boundary_nodes(boundary, options.delaunay);
+  recover_boundary(result, domain, options.recovery);
   return result;
 }
 

@@ -19,6 +19,7 @@
 #include "delaunay/locate.hpp"
 #include "delaunay/point_inserter.hpp"
 #include "planemesh/error.hpp"
+#include "planemesh/monitor.hpp"
 #include "refine/bad_triangles.hpp"
 #include "refine/placement.hpp"
 #include "refine/triangle_heap.hpp"
@@ -116,7 +117,7 @@ struct ShellTag {
 class Refiner {
  public:
   Refiner(BoundaryTriangulation& boundary, const Domain& domain, const Subdivision& faces,
-          const RefineOptions& options)
+          const RefineOptions& options, StageMonitor* monitor)
       : boundary_(boundary),
         mesh_(boundary.mesh),
         domain_(domain),
@@ -129,7 +130,9 @@ class Refiner {
                                : options.threshold.value_or(default_threshold(options.criterion))),
         length_weights_(guaranteed_ ? options.size_from_boundary
                                     : options.criterion == QualityCriterion::kWeighted),
-        inserter_(mesh_, options.retriangulation) {
+        inserter_(mesh_, options.retriangulation),
+        monitor_(monitor),
+        max_nodes_(monitor ? monitor->max_nodes() : std::numeric_limits<std::size_t>::max()) {
     if (guaranteed_ && options.min_angle_degrees == 0.0 && placement_ == Placement::kOffcentre)
       placement_ = Placement::kCircumcentre;
     const double angle = options.min_angle_degrees * std::numbers::pi / 180.0;
@@ -147,6 +150,12 @@ class Refiner {
     index_segments();
     set_weights();
     build_area_bounds();
+    if (monitor_) {
+      stats_.estimated_nodes = estimate_nodes();
+      monitor_->check_estimate(
+          {stats_.estimated_nodes, stats_.estimated_nodes * SizeEstimate::kBytesPerNode},
+          "the domain's area over the area bounds");
+    }
     for (TriangleId t = 0; t < mesh_.triangle_capacity(); ++t) {
       if (mesh_.is_live(t)) update(t);
     }
@@ -156,6 +165,7 @@ class Refiner {
         if (is_encroached(s.a, s.b)) queue_.emplace_back(s.a, s.b);
       }
     }
+    first_nodes_ = nodes();
     loop();
     count_leftovers();
     stats_.seconds = std::chrono::duration<double>(Clock::now() - start).count();
@@ -168,6 +178,8 @@ class Refiner {
   [[nodiscard]] bool ruppert() const { return guaranteed_ && options_.boundary_steiner; }
   [[nodiscard]] bool filled(TriangleId t) const { return mesh_.region(t) >= 0; }
   [[nodiscard]] std::size_t added() const { return stats_.inserted_nodes + stats_.segment_splits; }
+  // Nodes of the mesh, the enclosing rectangle's four corners aside.
+  [[nodiscard]] std::size_t nodes() const { return mesh_.vertex_count() - 4; }
 
   // --- set-up -----------------------------------------------------------------------------
   void label_triangles() {
@@ -253,9 +265,8 @@ class Refiner {
     }
   }
 
-  [[nodiscard]] Assessment assess_guaranteed(TriangleId t, const std::array<Point, 3>& p,
-                                             double area) const {
-    double key = kInfinity;
+  // The guaranteed mode's area bound of t (infinite when only angles refine it).
+  [[nodiscard]] double area_bound(TriangleId t) const {
     double bound = std::min(options_.max_area.value_or(kInfinity),
                             region_bound_[static_cast<std::size_t>(mesh_.region(t))]);
     if (length_weights_) {
@@ -264,6 +275,36 @@ class Refiner {
       const double g = cube_root_weight(v[0]) * cube_root_weight(v[1]) * cube_root_weight(v[2]);
       bound = std::min(bound, 0.5 * g * g);
     }
+    return bound;
+  }
+
+  // The node count the area bounds will produce: each filled triangle of the constrained
+  // triangulation, whose corners' weights are what the size field interpolates over it, is
+  // split into about kTrianglesPerBound triangles per bound of area (refined triangles fall well
+  // below their bound), and a mesh has about half as many nodes as triangles. Angles alone
+  // give no estimate (0).
+  [[nodiscard]] std::size_t estimate_nodes() const {
+    if (!guaranteed_) return 0;
+    constexpr double kTrianglesPerBound = 2.0;
+    double triangles = 0.0;
+    for (TriangleId t = 0; t < mesh_.triangle_capacity(); ++t) {
+      if (!mesh_.is_live(t) || !filled(t)) continue;
+      const double bound = area_bound(t);
+      if (!std::isfinite(bound)) return 0;
+      const auto p = corners(t);
+      const double area =
+          0.5 * ((p[1].x - p[0].x) * (p[2].y - p[0].y) - (p[1].y - p[0].y) * (p[2].x - p[0].x));
+      triangles += std::max(1.0, kTrianglesPerBound * area / bound);
+    }
+    const double estimate = static_cast<double>(nodes()) + 0.5 * triangles;
+    return estimate < 1e18 ? static_cast<std::size_t>(estimate)
+                           : std::numeric_limits<std::size_t>::max() / 2;
+  }
+
+  [[nodiscard]] Assessment assess_guaranteed(TriangleId t, const std::array<Point, 3>& p,
+                                             double area) const {
+    double key = kInfinity;
+    const double bound = area_bound(t);
     if (std::isfinite(bound) && area > 0.0) key = bound / area;
     if (min_ratio_ > 0.0 && area > 0.0) {
       const double l0 = squared_length(p[1], p[2]);
@@ -352,7 +393,12 @@ class Refiner {
   }
 
   // --- the loop ---------------------------------------------------------------------------
+  // Every iteration adds a node, cancels a triangle until a neighbour changes, or marks a
+  // segment unsplittable; so between two added nodes there are at most as many iterations as
+  // triangles and segments, and more is a bug, not a slow input.
   void loop() {
+    std::size_t last_added = added();
+    std::size_t idle = 0;
     for (;;) {
       split_queued_segments();
       if (stats_.node_limit_reached) return;
@@ -362,8 +408,33 @@ class Refiner {
         stats_.node_limit_reached = true;
         return;
       }
+      make_room_for_a_node();
       refine_triangle(t);
+      if (added() != last_added) {
+        last_added = added();
+        idle = 0;
+      } else if (++idle > 2 * (mesh_.triangle_capacity() + boundary_.segments.size()) + 1024) {
+        throw Error(ErrorCode::kInternal, "refinement made no progress in " + std::to_string(idle) +
+                                              " iterations at " + std::to_string(added()) +
+                                              " new nodes");
+      }
+      if (monitor_ && monitor_->due()) monitor_->checkpoint(progress());
     }
+  }
+
+  [[nodiscard]] StageProgress progress() const {
+    const std::size_t start = stats_.estimated_nodes > 0 ? first_nodes_ : 0;
+    return {.stage = "refinement",
+            .done = added(),
+            .total = stats_.estimated_nodes > start ? stats_.estimated_nodes - start : 0,
+            .unit = "nodes",
+            .nodes = nodes()};
+  }
+
+  // --max-nodes caps the mesh: a node past it is an error, not a truncated mesh (that is
+  // max_inner_nodes, the paper's limit, which the caller asks for by name).
+  void make_room_for_a_node() const {
+    if (nodes() >= max_nodes_) monitor_->check_nodes(nodes() + 1, "refinement");
   }
 
   void refine_triangle(TriangleId t) {
@@ -476,7 +547,9 @@ class Refiner {
         queue_.clear();
         return;
       }
+      make_room_for_a_node();
       split_segment(it->second);
+      if (monitor_ && monitor_->due()) monitor_->checkpoint(progress());
     }
   }
 
@@ -691,6 +764,9 @@ class Refiner {
   // Weights are lengths (§5.2.1) for the weighted criterion and the guaranteed mode's sizes.
   const bool length_weights_;
   PointInserter inserter_;
+  StageMonitor* monitor_;
+  const std::size_t max_nodes_;
+  std::size_t first_nodes_ = 0;
   std::vector<Curve> curves_;
 
   double min_ratio_ = 0.0;
@@ -731,10 +807,10 @@ std::vector<double> region_area_bounds(const Domain& domain, const Subdivision& 
 }
 
 RefineStats refine(BoundaryTriangulation& boundary, const Domain& domain, const Subdivision& faces,
-                   const RefineOptions& options) {
+                   const RefineOptions& options, StageMonitor* monitor) {
   check_options(options);
   if (options.mode == RefineMode::kNone) return {};
-  Refiner refiner(boundary, domain, faces, options);
+  Refiner refiner(boundary, domain, faces, options, monitor);
   return refiner.run();
 }
 

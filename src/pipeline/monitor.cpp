@@ -1,0 +1,97 @@
+#include "planemesh/monitor.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <string>
+
+#include "planemesh/error.hpp"
+
+namespace planemesh {
+
+namespace {
+
+std::string seconds_text(double seconds) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", seconds);
+  return text;
+}
+
+std::string what_was_done(const StageProgress& p) {
+  std::string text = std::to_string(p.done);
+  if (p.total > 0) text += " of about " + std::to_string(p.total);
+  text += " " + std::string(p.unit) + " done";
+  if (p.passes > 0)
+    text += ", in pass " + std::to_string(p.pass) + " of " + std::to_string(p.passes);
+  text += "; the mesh has " + std::to_string(p.nodes) + " nodes";
+  return text;
+}
+
+}  // namespace
+
+StageMonitor::StageMonitor(std::function<void(const StageProgress&)> on_progress,
+                           const RunLimits& limits, Clock::time_point origin)
+    : on_progress_(std::move(on_progress)),
+      limits_(limits),
+      origin_(limits.time_origin.value_or(origin)) {}
+
+double StageMonitor::elapsed() const {
+  return std::chrono::duration<double>(Clock::now() - origin_).count();
+}
+
+bool StageMonitor::past_deadline() const {
+  return limits_.time_limit_seconds && elapsed() > *limits_.time_limit_seconds;
+}
+
+void StageMonitor::checkpoint(const StageProgress& progress) const {
+  if (on_progress_) on_progress_(progress);
+  if (past_deadline()) {
+    throw Error(ErrorCode::kResourceLimit,
+                "time limit of " + seconds_text(*limits_.time_limit_seconds) + " s reached in " +
+                    std::string(progress.stage) + ": " + what_was_done(progress));
+  }
+}
+
+void StageMonitor::check_time_before(std::string_view next_stage) const {
+  if (past_deadline()) {
+    throw Error(ErrorCode::kResourceLimit, "time limit of " +
+                                               seconds_text(*limits_.time_limit_seconds) +
+                                               " s reached before " + std::string(next_stage) +
+                                               ", after " + seconds_text(elapsed()) + " s");
+  }
+}
+
+void StageMonitor::check_nodes(std::size_t nodes, std::string_view stage) const {
+  if (nodes > limits_.max_nodes) {
+    throw Error(ErrorCode::kResourceLimit, std::string(stage) + " reached the limit of " +
+                                               std::to_string(limits_.max_nodes) +
+                                               " nodes (--max-nodes) before it finished");
+  }
+}
+
+void StageMonitor::check_estimate(const SizeEstimate& estimate, std::string_view how) const {
+  if (estimate.nodes == 0) return;
+  const std::string expected = "refinement would make about " + std::to_string(estimate.nodes) +
+                               " nodes (" + std::string(how) + ") and need about " +
+                               std::to_string(estimate.bytes >> 20) + " MiB";
+  if (estimate.nodes > limits_.max_nodes) {
+    throw Error(ErrorCode::kResourceLimit, expected + ", more than the limit of " +
+                                               std::to_string(limits_.max_nodes) +
+                                               " nodes: raise the limit or coarsen the sizes");
+  }
+  const std::size_t memory = limits_.check_memory ? physical_memory_bytes() : 0;
+  if (memory > 0 && estimate.bytes > memory) {
+    throw Error(ErrorCode::kResourceLimit, expected + ", more than the " +
+                                               std::to_string(memory >> 20) +
+                                               " MiB of physical memory: coarsen the sizes");
+  }
+}
+
+std::size_t physical_memory_bytes() {
+  const long pages = sysconf(_SC_PHYS_PAGES);
+  const long page = sysconf(_SC_PAGE_SIZE);
+  if (pages <= 0 || page <= 0) return 0;
+  return static_cast<std::size_t>(pages) * static_cast<std::size_t>(page);
+}
+
+}  // namespace planemesh
