@@ -383,6 +383,13 @@ int run_mesh(Arguments& args) {
     }
   }();
   report.diagnostics(result.diagnostics);
+  if (result.refinement.estimated_nodes > 0) {
+    report.detail(
+        "refinement estimate: about " + std::to_string(result.refinement.estimated_nodes) +
+        " nodes, " +
+        std::to_string(result.refinement.estimated_nodes * SizeEstimate::kBytesPerNode >> 20) +
+        " MiB");
+  }
   const ImproveStats& improvement = result.improvement;
   for (std::size_t i = 0; i <= improvement.passes.size() && !improvement.passes.empty(); ++i) {
     const PassReport& pass = i == 0 ? improvement.initial : improvement.passes[i - 1];

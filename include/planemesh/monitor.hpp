@@ -45,9 +45,10 @@ struct RunLimits {
 struct SizeEstimate {
   std::size_t nodes = 0;  // 0: no estimate (no area bound: only angles refine)
   std::size_t bytes = 0;  // peak memory of the run with that many nodes
-  // Bytes per output node measured on meshes of 1M nodes: the triangulation, the refinement's
-  // work lists, the output mesh and the renumbering's arrays, which exist together at the peak.
-  static constexpr std::size_t kBytesPerNode = 640;
+  // Peak memory per output node: 336 bytes measured (maximum resident set) on a default run of
+  // 510k nodes, where the triangulation, the output mesh and the renumbering's arrays exist
+  // together; rounded up for the allocators' slack.
+  static constexpr std::size_t kBytesPerNode = 400;
 };
 
 class StageMonitor {

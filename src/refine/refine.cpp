@@ -278,23 +278,45 @@ class Refiner {
     return bound;
   }
 
-  // The node count the area bounds will produce: each filled triangle of the constrained
-  // triangulation, whose corners' weights are what the size field interpolates over it, is
-  // split into about kTrianglesPerBound triangles per bound of area (refined triangles fall well
-  // below their bound), and a mesh has about half as many nodes as triangles. Angles alone
-  // give no estimate (0).
+  // The node count the area bounds will produce: the area of every filled triangle of the
+  // constrained triangulation over its bound, times kTrianglesPerBound (refined triangles fall
+  // below their bound), and half as many nodes as triangles. The size field grades from the
+  // boundary nodes' weights inward, so a triangle between a tiny and a long boundary edge is
+  // cut into kSamples^2 parts, each bounded by the weight interpolated at its centre; with the
+  // bound of the corners' weights alone graded domains (airfoils) came out up to 20 times too
+  // high. Angles alone give no estimate (0).
   [[nodiscard]] std::size_t estimate_nodes() const {
     if (!guaranteed_) return 0;
-    constexpr double kTrianglesPerBound = 2.0;
+    constexpr double kTrianglesPerBound = 1.6;
+    constexpr int kSamples = 8;
     double triangles = 0.0;
     for (TriangleId t = 0; t < mesh_.triangle_capacity(); ++t) {
       if (!mesh_.is_live(t) || !filled(t)) continue;
-      const double bound = area_bound(t);
-      if (!std::isfinite(bound)) return 0;
+      const double fixed_bound = std::min(options_.max_area.value_or(kInfinity),
+                                          region_bound_[static_cast<std::size_t>(mesh_.region(t))]);
+      if (!length_weights_ && !std::isfinite(fixed_bound)) return 0;
       const auto p = corners(t);
       const double area =
           0.5 * ((p[1].x - p[0].x) * (p[2].y - p[0].y) - (p[1].y - p[0].y) * (p[2].x - p[0].x));
-      triangles += std::max(1.0, kTrianglesPerBound * area / bound);
+      const auto v = mesh_.vertices(t);
+      const std::array<double, 3> w{mesh_.weight(v[0]), mesh_.weight(v[1]), mesh_.weight(v[2])};
+      double parts = 0.0;
+      // Centres of the sub-triangles of a barycentric grid: pointing up at (i + 1/3, j + 1/3),
+      // down at (i + 2/3, j + 2/3), in units of 1 / kSamples.
+      for (int i = 0; i < kSamples; ++i) {
+        for (int j = 0; i + j < kSamples; ++j) {
+          for (const double shift : {1.0 / 3.0, 2.0 / 3.0}) {
+            if (shift > 0.5 && i + j + 1 >= kSamples) continue;
+            const double a = (i + shift) / kSamples;
+            const double b = (j + shift) / kSamples;
+            const double weight = (1.0 - a - b) * w[0] + a * w[1] + b * w[2];
+            const double bound =
+                length_weights_ ? std::min(fixed_bound, 0.5 * weight * weight) : fixed_bound;
+            parts += 1.0 / bound;
+          }
+        }
+      }
+      triangles += std::max(1.0, kTrianglesPerBound * area * parts / (kSamples * kSamples));
     }
     const double estimate = static_cast<double>(nodes()) + 0.5 * triangles;
     return estimate < 1e18 ? static_cast<std::size_t>(estimate)
