@@ -65,7 +65,7 @@ void StageMonitor::check_nodes(std::size_t nodes, std::string_view stage) const 
   if (nodes > limits_.max_nodes) {
     throw Error(ErrorCode::kResourceLimit, std::string(stage) + " reached the limit of " +
                                                std::to_string(limits_.max_nodes) +
-                                               " nodes (--max-nodes) before it finished");
+                                               " nodes before it finished");
   }
 }
 
