@@ -404,9 +404,9 @@ int run_mesh(Arguments& args) {
   }
   if (options.order == 2) {
     const CurvilinearStats& c = result.curvilinear;
-    report.detail("6-node triangles: " + std::to_string(c.midside_nodes) + " mid-side nodes, " +
-                  std::to_string(c.curved_midside_nodes) + " on curves, " +
-                  std::to_string(c.moved_midside_nodes) + " moved toward their chord");
+    report.info("6-node triangles: " + std::to_string(c.midside_nodes) + " mid-side nodes, " +
+                std::to_string(c.curved_midside_nodes) + " on curves, " +
+                std::to_string(c.moved_midside_nodes) + " moved toward their chord");
   }
   const RenumberStats& numbering = result.renumbering;
   report.info("matrix bandwidth " + std::to_string(numbering.before.bandwidth) + " -> " +
