@@ -47,9 +47,6 @@ constexpr Refusal kRefusedEverywhere[] = {
 };
 
 constexpr Refusal kRefusedForMesh[] = {
-    {'c',
-     "(enclose the convex hull) is not supported by planemesh mesh: it meshes the region the "
-     "segments bound; add the hull's edges to the domain to mesh it"},
     {'C', "(check the mesh) is not supported by planemesh mesh: run planemesh stats on the output"},
 };
 
@@ -337,6 +334,7 @@ void apply_mesh_switches(const MeshSwitchPlan& plan, MeshOptions& options) {
   if (s.no_steiner_on_segments) refine.boundary_steiner = false;
   if (s.max_steiner) refine.max_inner_nodes = *s.max_steiner;
   if (s.second_order) options.order = 2;
+  if (s.convex_hull) options.convex_hull = true;
   if (s.incremental) options.boundary.delaunay.retriangulation = Retriangulation::kInnerAngles;
   if (plan.set_recovery) {
     options.boundary.recovery.method =

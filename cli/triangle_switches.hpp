@@ -38,7 +38,7 @@ struct TriangleSwitches {
   bool edges = false;                      // e
   bool neighbours = false;                 // n
   bool region_attributes = false;          // A
-  bool convex_hull = false;                // c (triangulate only)
+  bool convex_hull = false;                // c
   std::optional<std::size_t> max_steiner;  // S, S<n>
   bool split_segments = false;             // s
   bool incremental = false;                // i

@@ -33,9 +33,15 @@ std::vector<CorpusCase> corpus_cases() {
   }
   std::sort(files.begin(), files.end());
   for (const auto& f : files) {
-    cases.push_back({f, "split", "--refine none --recovery split", ""});
-    cases.push_back({f, "swap", "--refine none --recovery swap", ""});
-    cases.push_back({f, "angle30", "--min-angle 30", "--min-angle 30"});
+    // Open linework, which its source says to mesh inside its convex hull (Triangle's -c). Its
+    // refinement at 30 degrees does not end (see docs/robustness.md): the node cap must stop it
+    // with an error.
+    const std::string hull = f == "cgal_img5" ? " --convex-hull" : "";
+    cases.push_back({f, "split", "--refine none --recovery split" + hull, hull});
+    cases.push_back({f, "swap", "--refine none --recovery swap" + hull, hull});
+    cases.push_back({f, "angle30",
+                     "--min-angle 30" + hull + (hull.empty() ? "" : " --max-nodes 200000"),
+                     "--min-angle 30"});
   }
   // One lc of the script per boundary edge, as Gmsh would place them.
   for (const std::string f : {"gmsh_machine"}) {
@@ -82,6 +88,10 @@ TEST_P(Corpus, MeshPassesTheIndependentChecker) {
     EXPECT_EQ(run.status, 1) << run.err;
     EXPECT_NE(run.err.find("edge-crossing"), std::string::npos) << run.err;
     EXPECT_NE(run.err.find("edge 704"), std::string::npos) << run.err;
+    EXPECT_FALSE(std::filesystem::exists(out));
+  } else if (c.file == "cgal_img5" && c.name == "angle30") {
+    EXPECT_EQ(run.status, 5) << run.err;
+    EXPECT_NE(run.err.find("200000"), std::string::npos) << run.err;
     EXPECT_FALSE(std::filesystem::exists(out));
   } else {
     ASSERT_EQ(run.status, 0) << run.err;

@@ -667,7 +667,8 @@ TEST(RenumberCorpus, BfsIsWithinFivePercentOfRcmOnEveryMesh) {
       EXPECT_LE(bfs.profile, rcm.profile) << name << " (" << kind << ")";
     }
   }
-  EXPECT_GE(meshes, 2 * (static_cast<int>(files.size()) - 1)) << "only one domain may be refused";
+  // Refused: the self-intersecting outline, and the open linework that bounds no region.
+  EXPECT_GE(meshes, 2 * (static_cast<int>(files.size()) - 2)) << "only two domains may be refused";
 }
 
 }  // namespace

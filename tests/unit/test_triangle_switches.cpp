@@ -67,7 +67,6 @@ TEST(TriangleSwitches, RefusalsNameTheSwitchAndWhy) {
   for (const Case& c : std::vector<Case>{
            {"pr", "switch r (refine a previous mesh)"},
            {"pD", "switch D (conforming Delaunay) is not supported"},
-           {"pc", "switch c (enclose the convex hull)"},
            {"pj", "switch j (jettison"},
            {"pu", "switch u"},
            {"pv", "switch v (Voronoi"},
