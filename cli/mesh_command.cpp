@@ -350,8 +350,9 @@ MeshObserver make_observer(const Reporter& report, ProgressBar& bar, io::OutputF
     char line[192];
     if (report.verbose()) {
       std::snprintf(line, sizeof line,
-                    "  %-28s %8.3f s  %9zu vertices %10zu triangles  (cpu %.3f s)", r.stage.c_str(),
-                    r.seconds, r.vertices, r.triangles, r.cpu_seconds);
+                    "  %-28s %8.3f s  %9zu vertices %10zu triangles  (cpu %.3f s, peak %.0f MB)",
+                    r.stage.c_str(), r.seconds, r.vertices, r.triangles, r.cpu_seconds,
+                    static_cast<double>(r.peak_memory_bytes) / 1e6);
     } else {
       std::snprintf(line, sizeof line, "  %-28s %9zu vertices %10zu triangles", r.stage.c_str(),
                     r.vertices, r.triangles);

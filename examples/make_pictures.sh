@@ -23,8 +23,8 @@ run() {
   "$pm" "$@" --quiet
 }
 
-# The domains README.md opens with.
-run mesh examples/fig1_complex_domain.json -o "$out/fig1.svg"
+# The domains README.md opens with; the first one with the pictures of its stages (Fig. 33).
+run mesh examples/fig1_complex_domain.json --dump-stages "$out/fig33" -o "$out/fig1.svg"
 run mesh examples/curved_domain.json --min-angle 33 -o "$out/curved.svg"
 run triangulate examples/points/sunflower.node -o "$out/sunflower.svg"
 

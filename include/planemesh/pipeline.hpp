@@ -41,6 +41,9 @@ struct StageReport {
   std::size_t triangles = 0;
   // Processor time of the process during the stage: on a shared machine the steadier figure.
   double cpu_seconds = 0.0;
+  // The process's peak resident set at the end of the stage (0 where the system does not say):
+  // its growth from one stage to the next is the memory that stage needed beyond the earlier ones.
+  std::size_t peak_memory_bytes = 0;
 };
 
 // The stages in the order generate() runs them. Refinement runs before the obsolete triangles

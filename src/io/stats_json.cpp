@@ -93,6 +93,7 @@ std::string format_stats_json(const MeshResult& result) {
     stages.push_back({{"stage", stage.stage},
                       {"seconds", stage.seconds},
                       {"cpu_seconds", stage.cpu_seconds},
+                      {"peak_memory_bytes", stage.peak_memory_bytes},
                       {"vertices", stage.vertices},
                       {"triangles", stage.triangles}});
   }

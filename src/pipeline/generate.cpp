@@ -5,6 +5,8 @@
 #include <span>
 #include <sstream>
 
+#include <sys/resource.h>
+
 #include "planemesh/delaunay.hpp"
 #include "planemesh/pipeline.hpp"
 #include "planemesh/regions.hpp"
@@ -21,11 +23,20 @@ struct Stopwatch {
   std::clock_t cpu = std::clock();
 };
 
+std::size_t peak_resident_bytes() {
+  rusage usage{};
+  if (getrusage(RUSAGE_SELF, &usage) != 0) return 0;
+  return static_cast<std::size_t>(usage.ru_maxrss) * 1024;  // kilobytes on Linux
+}
+
 StageReport stage_report(const Stopwatch& since, std::string stage, std::size_t vertices,
                          std::size_t triangles) {
-  return {std::move(stage), std::chrono::duration<double>(Clock::now() - since.wall).count(),
-          vertices, triangles,
-          static_cast<double>(std::clock() - since.cpu) / static_cast<double>(CLOCKS_PER_SEC)};
+  return {std::move(stage),
+          std::chrono::duration<double>(Clock::now() - since.wall).count(),
+          vertices,
+          triangles,
+          static_cast<double>(std::clock() - since.cpu) / static_cast<double>(CLOCKS_PER_SEC),
+          peak_resident_bytes()};
 }
 
 void append(Diagnostics& to, const Diagnostics& from) {

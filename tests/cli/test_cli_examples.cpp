@@ -29,8 +29,10 @@ std::vector<std::filesystem::path> example_domains() {
 
 std::set<std::string> svg_names(const std::filesystem::path& dir) {
   std::set<std::string> names;
-  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-    if (entry.path().extension() == ".svg") names.insert(entry.path().filename().string());
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) {
+    if (entry.path().extension() == ".svg") {
+      names.insert(std::filesystem::relative(entry.path(), dir).generic_string());
+    }
   }
   return names;
 }
@@ -108,8 +110,9 @@ TEST(CliExamples, MakePicturesMakesEveryPictureOfTheReadme) {
     SCOPED_TRACE(name);
     EXPECT_LT(std::filesystem::file_size(dir / name), 300'000u);
     EXPECT_NE(text.str().find("docs/images/" + name), std::string::npos) << "not in README.md";
-    // The script echoes each command; the README shows the same command for the picture.
-    EXPECT_NE(run.out.find(name), std::string::npos);
+    // The script echoes each command; the README shows the same command for the picture (for
+    // the stage pictures, the command names their folder).
+    EXPECT_NE(run.out.find(name.substr(0, name.find('/'))), std::string::npos);
   }
   std::filesystem::remove_all(dir);
 }

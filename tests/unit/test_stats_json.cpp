@@ -103,6 +103,12 @@ TEST(StatsJson, GeneratedMeshAddsStagesRefinementAndRenumbering) {
     EXPECT_EQ(json["stages"][i]["stage"], result.stages[i].stage);
     EXPECT_EQ(json["stages"][i]["seconds"].get<double>(), result.stages[i].seconds);
     EXPECT_EQ(json["stages"][i]["cpu_seconds"].get<double>(), result.stages[i].cpu_seconds);
+    EXPECT_EQ(json["stages"][i]["peak_memory_bytes"], result.stages[i].peak_memory_bytes);
+    // A high-water mark: it never falls, and a process that meshed something used memory.
+    EXPECT_GT(result.stages[i].peak_memory_bytes, 0u);
+    if (i > 0) {
+      EXPECT_GE(result.stages[i].peak_memory_bytes, result.stages[i - 1].peak_memory_bytes);
+    }
     EXPECT_EQ(json["stages"][i]["triangles"], result.stages[i].triangles);
   }
   EXPECT_EQ(json["refinement"]["inserted_nodes"], result.refinement.inserted_nodes);

@@ -11,7 +11,8 @@
 //   degree_histogram {counts, last_bin_min_degree}   vertices by number of incident edges
 //   matrix {bandwidth, profile}               of the P1 matrix in the mesh's numbering
 // and, from a MeshResult:
-//   stages [{stage, seconds, cpu_seconds, vertices, triangles}]   time and size after each stage
+//   stages [{stage, seconds, cpu_seconds, peak_memory_bytes, vertices, triangles}]
+//                                   time, the process's peak memory and the size after each stage
 //   refinement {inserted_nodes, segment_splits, ..., node_limit_reached, seconds}
 //   improvement {initial {min_alpha, mean_alpha, min_angle, low_degree_nodes, ...},
 //                passes [{... the same after each pass, moved, swapped, ..., seconds}], seconds}
