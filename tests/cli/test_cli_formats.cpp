@@ -227,8 +227,9 @@ bool have_gmsh() {
   return testing::run_command("command -v gmsh").status == 0;
 }
 
-bool have_meshio() {
-  return testing::run_command("python3 -c 'import meshio'").status == 0;
+const std::optional<std::string>& meshio_python() {
+  static const std::optional<std::string> python = testing::python_with_module("meshio");
+  return python;
 }
 
 constexpr io::GmshOptions kVariants[] = {{io::GmshVersion::k41, false},
@@ -298,7 +299,7 @@ TEST(CliFormatsGmsh, ReadsWhatGmshWritesInEveryVariant) {
 }
 
 TEST_F(CliFormats, MeshioReadsOurFiles) {
-  if (!have_meshio()) {
+  if (!meshio_python()) {
     GTEST_SKIP() << "python3 with meshio is not installed (Debian: python3-meshio): the meshio "
                     "checks are skipped";
   }
@@ -314,8 +315,8 @@ TEST_F(CliFormats, MeshioReadsOurFiles) {
       std::to_string(mesh.points.size()) + " " + std::to_string(mesh.triangles.size()) + " ";
   // The line the script prints: meshio may print other lines of its own.
   const auto read = [&](const std::filesystem::path& file) {
-    const auto result =
-        testing::run_command("python3 " + (dir / "counts.py").string() + " " + file.string());
+    const auto result = testing::run_command(*meshio_python() + " " + (dir / "counts.py").string() +
+                                             " " + file.string());
     EXPECT_EQ(result.status, 0) << result.err;
     const std::size_t start = result.out.find("counts: ");
     if (start == std::string::npos) return result.out;

@@ -30,8 +30,9 @@ bool have_gmsh() {
   return testing::run_command("command -v gmsh").status == 0;
 }
 
-bool have_meshio() {
-  return testing::run_command("python3 -c 'import meshio'").status == 0;
+const std::optional<std::string>& meshio_python() {
+  static const std::optional<std::string> python = testing::python_with_module("meshio");
+  return python;
 }
 
 void expect_second_order(const Mesh& mesh) {
@@ -119,7 +120,7 @@ TEST_F(CliOrder2, GmshChecksEveryVariant) {
 
 TEST_F(CliOrder2, MeshioReadsTheVtuAndTheMsh) {
   ASSERT_EQ(result().status, 0) << result().err;
-  if (!have_meshio()) {
+  if (!meshio_python()) {
     GTEST_SKIP() << "python3 with meshio is not installed (Debian: python3-meshio): the meshio "
                     "checks are skipped";
   }
@@ -132,7 +133,7 @@ TEST_F(CliOrder2, MeshioReadsTheVtuAndTheMsh) {
   const std::string points = std::to_string(mesh.points.size());
   const std::string triangles = std::to_string(mesh.triangles.size());
   const auto counts = [&](const std::string& file) {
-    const auto read = testing::run_command("python3 " + path("counts.py") + " " + file);
+    const auto read = testing::run_command(*meshio_python() + " " + path("counts.py") + " " + file);
     EXPECT_EQ(read.status, 0) << read.err;
     return read.out;
   };

@@ -180,4 +180,11 @@ CommandResult run_command(const std::string& command) {
   return result;
 }
 
+std::optional<std::string> python_with_module(const std::string& module) {
+  for (const char* python : {"python3", "/usr/bin/python3"}) {
+    if (run_command(std::string(python) + " -c 'import " + module + "'").status == 0) return python;
+  }
+  return std::nullopt;
+}
+
 }  // namespace planemesh::testing

@@ -48,6 +48,11 @@ std::optional<std::filesystem::path> shared_dir();
 std::filesystem::path source_dir();
 std::filesystem::path cli_path();
 
+// A Python interpreter that imports `module`: python3 on the PATH, else the system's own
+// /usr/bin/python3 (a python3 installed elsewhere earlier on the PATH does not see Debian's
+// python3-* packages). Empty when neither does.
+std::optional<std::string> python_with_module(const std::string& module);
+
 // A fresh empty folder under the system temporary directory for one test's files.
 std::filesystem::path scratch_dir(const std::string& name);
 
