@@ -20,11 +20,12 @@ run_suite() {
 
 run_suite build "" -DCMAKE_BUILD_TYPE=Release -DPLANEMESH_BUILD_TESTS=ON -DPLANEMESH_WERROR=ON
 # The quality meshes of the five largest corpus domains (200k-800k triangles) take minutes in the
-# Python checker, and the criterion matrix on two domains is long; the Release run checks them,
-# the sanitizers see the rest (the unit tests run every criterion under them).
+# Python checker, the criterion matrix on two domains is long, and so are the million-node
+# boundaries and the renumbering of the whole corpus; the Release run checks them, the sanitizers
+# see the rest (the unit tests run every criterion and the same code on smaller inputs).
 # The library of this build carries libFuzzer's coverage instrumentation as well, so that the fuzz
 # targets need no library build of their own.
-run_suite build-sanitize "-E ((gmsh_wing_flap|nlr7301_flap|naca0012_blunt_te|gmsh_naca12_spline|gmsh_machine)_angle30|_criterion_)" \
+run_suite build-sanitize "-E ((gmsh_wing_flap|nlr7301_flap|naca0012_blunt_te|gmsh_naca12_spline|gmsh_machine)_angle30|_criterion_|BoundaryOfAMillionVertices|AMillionBoundaryNodes|RenumberCorpus)" \
   -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPLANEMESH_BUILD_TESTS=ON \
   -DPLANEMESH_SANITIZE=ON -DPLANEMESH_BUILD_FUZZ=ON -DPLANEMESH_WERROR=ON
 # A short run of every fuzz target on a scratch copy of its seeds and regression inputs; a finding
