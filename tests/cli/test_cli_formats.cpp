@@ -21,16 +21,11 @@
 namespace planemesh {
 namespace {
 
+using testing::read_file;
+
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
 using Json = nlohmann::json;
-
-std::string read_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::string cli() {
   return testing::cli_path().string();

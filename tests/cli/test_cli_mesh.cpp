@@ -13,12 +13,7 @@
 namespace planemesh {
 namespace {
 
-std::string read_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::read_file;
 
 std::string mesh_command(const std::string& example, const std::filesystem::path& out,
                          const std::string& options) {

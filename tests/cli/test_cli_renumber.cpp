@@ -19,12 +19,7 @@
 namespace planemesh {
 namespace {
 
-std::string read_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::read_file;
 
 // A mesh of the Fig. 1 example in the input numbering, whose band is far from the best.
 std::filesystem::path unnumbered_mesh(const std::filesystem::path& dir) {

@@ -13,12 +13,7 @@
 namespace planemesh {
 namespace {
 
-std::string read_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::read_file;
 
 std::size_t count(const std::string& text, const std::string& what) {
   std::size_t n = 0;

@@ -13,12 +13,7 @@
 namespace planemesh {
 namespace {
 
-std::string read_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::read_file;
 
 // Two unit squares side by side, numbered from 1, the left one with an area bound of 0.005.
 std::filesystem::path write_two_squares(const std::filesystem::path& dir) {

@@ -180,6 +180,13 @@ CommandResult run_command(const std::string& command) {
   return result;
 }
 
+std::string read_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
 std::optional<std::string> python_with_module(const std::string& module) {
   for (const char* python : {"python3", "/usr/bin/python3"}) {
     if (run_command(std::string(python) + " -c 'import " + module + "'").status == 0) return python;

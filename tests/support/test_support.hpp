@@ -48,6 +48,9 @@ std::optional<std::filesystem::path> shared_dir();
 std::filesystem::path source_dir();
 std::filesystem::path cli_path();
 
+// The whole content of a file, bytes as they are (empty when it cannot be read).
+std::string read_file(const std::filesystem::path& path);
+
 // A Python interpreter that imports `module`: python3 on the PATH, else the system's own
 // /usr/bin/python3 (a python3 installed elsewhere earlier on the PATH does not see Debian's
 // python3-* packages). Empty when neither does.

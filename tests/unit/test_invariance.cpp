@@ -23,6 +23,8 @@
 namespace planemesh {
 namespace {
 
+using testing::read_file;
+
 // p -> scale * p + offset.
 struct Similarity {
   std::string name;
@@ -348,13 +350,6 @@ TEST(Invariance, TranslatedAndScaledDomainsGiveEquivalentMeshes) {
 }
 
 // -- Byte-identical output of the command line -----------------------------------------------
-
-std::string read_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // Any dependence on addresses (pointer-keyed containers, hashing of pointers), on uninitialised
 // memory, on the clock or on the output's own path makes two runs differ. The statistics JSON
