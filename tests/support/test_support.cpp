@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 namespace planemesh::testing {
@@ -185,6 +186,12 @@ std::string read_file(const std::filesystem::path& path) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+double thread_cpu_seconds() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
 }
 
 std::optional<std::string> python_with_module(const std::string& module) {

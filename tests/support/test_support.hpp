@@ -51,6 +51,10 @@ std::filesystem::path cli_path();
 // The whole content of a file, bytes as they are (empty when it cannot be read).
 std::string read_file(const std::filesystem::path& path);
 
+// CPU seconds the calling thread has used: the time bounds of the tests are measured with it, as
+// the wall clock counts the time a loaded machine gives to other processes.
+double thread_cpu_seconds();
+
 // A Python interpreter that imports `module`: python3 on the PATH, else the system's own
 // /usr/bin/python3 (a python3 installed elsewhere earlier on the PATH does not see Debian's
 // python3-* packages). Empty when neither does.

@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -14,6 +13,7 @@
 #include "planemesh/discretize.hpp"
 #include "planemesh/domain.hpp"
 #include "planemesh/error.hpp"
+#include "support/test_support.hpp"
 
 namespace planemesh {
 namespace {
@@ -799,7 +799,7 @@ TEST(Discretize, RejectsBadInputs) {
 
 TEST(Discretize, RefusesHugeRequestsBeforeAllocating) {
   const Domain d = unit_square();
-  const auto start = std::chrono::steady_clock::now();
+  const double start = testing::thread_cpu_seconds();
   try {
     (void)discretize(d, count(1'000'000'000));
     FAIL();
@@ -820,7 +820,7 @@ TEST(Discretize, RefusesHugeRequestsBeforeAllocating) {
   fine_circle.max_turn_degrees = 1e-6;
   fine_circle.max_nodes = 1000;
   EXPECT_EQ(error_of(circle({0, 0}, 1), fine_circle), ErrorCode::kLimitReached);
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 0.5);
+  EXPECT_LT(testing::thread_cpu_seconds() - start, 0.5);
 }
 
 // -- Speed --------------------------------------------------------------------------------------
@@ -845,10 +845,9 @@ constexpr bool kOptimized = false;
 
 double seconds_for(const Domain& d, const DiscretizeOptions& options, std::size_t expected) {
   const Subdivision faces = compute_subdivision(d);
-  const auto start = std::chrono::steady_clock::now();
+  const double start = testing::thread_cpu_seconds();
   const Discretization result = discretize(d, faces, options);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds = testing::thread_cpu_seconds() - start;
   EXPECT_EQ(result.nodes.size(), expected);
   return seconds;
 }

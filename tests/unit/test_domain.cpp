@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <numbers>
 
@@ -681,10 +680,9 @@ TEST(Corpus, ManyHolesIsFast) {
   if (!shared) GTEST_SKIP() << "the shared corpus is not available";
   const Domain d = domain_of(io::read_poly(*shared / "corpus/gmsh_many_holes.poly"));
   ASSERT_EQ(d.edges.size(), 19795u);
-  const auto start = std::chrono::steady_clock::now();
+  const double start = testing::thread_cpu_seconds();
   const DomainReport report = validate(d);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds = testing::thread_cpu_seconds() - start;
   ASSERT_TRUE(report.ok()) << all_messages(report);
   const Subdivision& s = *report.subdivision;
   std::size_t empty_bounded = 0;
