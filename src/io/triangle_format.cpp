@@ -27,6 +27,7 @@
 #include "io/atomic_file.hpp"
 #include "io/mesh_checks.hpp"
 #include "io/mesh_neighbors.hpp"
+#include "io/poly_points.hpp"
 #include "io/text_scanner.hpp"
 #include "planemesh/error.hpp"
 #include "planemesh/predicates.hpp"
@@ -635,19 +636,23 @@ void put_node(Sink& sink, const Mesh& mesh, int first_index) {
   put_vertex_section(sink, mesh, static_cast<std::uint32_t>(first_index));
 }
 
+// Every region of a mesh with regional attributes must have one.
+void check_region_attributes(const Mesh& mesh) {
+  if (mesh.region_attributes.empty()) return;
+  for (const int region : mesh.triangle_regions) {
+    if (region < 0 || static_cast<std::size_t>(region) >= mesh.region_attributes.size()) {
+      fail_mesh("triangle region " + std::to_string(region) + " has no regional attribute");
+    }
+  }
+}
+
 void put_ele(Sink& sink, const Mesh& mesh, int first_index) {
   check_first_index(first_index);
   check_triangles(mesh);
   detail::check_midside_nodes(mesh);
+  check_region_attributes(mesh);
   const bool regions = !mesh.triangle_regions.empty();
   const bool attributes = regions && !mesh.region_attributes.empty();
-  if (attributes) {
-    for (const int region : mesh.triangle_regions) {
-      if (region < 0 || static_cast<std::size_t>(region) >= mesh.region_attributes.size()) {
-        fail_mesh("triangle region " + std::to_string(region) + " has no regional attribute");
-      }
-    }
-  }
   const bool quadratic = mesh.order() == 2;
   sink.put(std::to_string(mesh.triangles.size()) + (quadratic ? " 6" : " 3") +
            (regions ? " 1\n" : " 0\n"));
@@ -697,7 +702,43 @@ void put_poly(Sink& sink, const Mesh& mesh, int first_index) {
     *out++ = '\n';
     return out;
   });
-  sink.put("0\n");
+  detail::PolyPoints points;
+  if (!mesh.triangles.empty()) {
+    check_triangles(mesh);
+    check_region_attributes(mesh);
+    points = detail::poly_points(mesh, neighbors_of(mesh));
+  }
+  sink.put(std::to_string(points.holes.size()) + "\n");
+  put_rows(sink, points.holes.size(), kMaxIntChars + 2 * kMaxDoubleChars + 3,
+           [&](char* out, std::size_t h) {
+             out = put_unsigned(out, static_cast<std::uint32_t>(h) + first);
+             *out++ = ' ';
+             out = put_real(out, points.holes[h].x);
+             *out++ = ' ';
+             out = put_real(out, points.holes[h].y);
+             *out++ = '\n';
+             return out;
+           });
+  if (points.regions.empty()) return;
+  // The attribute is what a .ele file gives the region's triangles; -1: no area bound.
+  const bool attributes = !mesh.region_attributes.empty();
+  sink.put(std::to_string(points.regions.size()) + "\n");
+  put_rows(sink, points.regions.size(), 2 * kMaxIntChars + 3 * kMaxDoubleChars + 8,
+           [&](char* out, std::size_t r) {
+             const detail::RegionPoint& region = points.regions[r];
+             out = put_unsigned(out, static_cast<std::uint32_t>(r) + first);
+             *out++ = ' ';
+             out = put_real(out, region.point.x);
+             *out++ = ' ';
+             out = put_real(out, region.point.y);
+             *out++ = ' ';
+             out = attributes
+                       ? put_real(out,
+                                  mesh.region_attributes[static_cast<std::size_t>(region.region)])
+                       : put_signed(out, region.region);
+             std::memcpy(out, " -1\n", 4);
+             return out + 4;
+           });
 }
 
 struct MarkedEdge {

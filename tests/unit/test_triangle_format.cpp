@@ -4,6 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <climits>
 #include <cmath>
@@ -11,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <random>
 #include <sstream>
 #include <string>
@@ -18,7 +20,11 @@
 
 #include "io/atomic_file.hpp"
 #include "planemesh/error.hpp"
+#include "planemesh/io/domain_json.hpp"
+#include "planemesh/io/domain_readers.hpp"
 #include "planemesh/io/triangle_format.hpp"
+#include "planemesh/pipeline.hpp"
+#include "planemesh/predicates.hpp"
 #include "support/test_support.hpp"
 
 namespace planemesh::io {
@@ -606,6 +612,119 @@ TEST(FormatPoly, VerticesSegmentsAndNoHoles) {
   ASSERT_EQ(poly.segments.size(), 2u);
   EXPECT_EQ(poly.segments[1].a, 3u);
   EXPECT_EQ(poly.segments[0].marker, 5);
+}
+
+// The unit cells of an n x n grid but the `removed` ones, each cut along its diagonal; every
+// boundary edge is a segment, and the cell (i, j) is the square [i, i + 1] x [j, j + 1].
+Mesh grid_without(int n, const std::vector<std::pair<int, int>>& removed) {
+  Mesh mesh;
+  const auto id = [n](int i, int j) { return static_cast<VertexId>(j * (n + 1) + i); };
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) mesh.points.push_back({double(i), double(j)});
+  std::map<std::pair<VertexId, VertexId>, int> edge_uses;
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      if (std::find(removed.begin(), removed.end(), std::pair{i, j}) != removed.end()) continue;
+      const VertexId a = id(i, j), b = id(i + 1, j), c = id(i + 1, j + 1), d = id(i, j + 1);
+      mesh.triangles.push_back({a, b, c});
+      mesh.triangles.push_back({a, c, d});
+      for (const auto& [u, v] : {std::pair{a, b}, {b, c}, {c, d}, {d, a}})
+        ++edge_uses[{std::min(u, v), std::max(u, v)}];
+    }
+  }
+  for (const auto& [edge, uses] : edge_uses)
+    if (uses == 1) mesh.segments.push_back({edge.first, edge.second, 0});
+  mesh.triangle_regions.assign(mesh.triangles.size(), 0);
+  return mesh;
+}
+
+bool in_some_triangle(const Mesh& mesh, Point p) {
+  return std::any_of(mesh.triangles.begin(), mesh.triangles.end(), [&](const auto& t) {
+    const Point a = mesh.points[t[0]], b = mesh.points[t[1]], c = mesh.points[t[2]];
+    return orient2d(a, b, p) != Sign::kNegative && orient2d(b, c, p) != Sign::kNegative &&
+           orient2d(c, a, p) != Sign::kNegative;
+  });
+}
+
+bool in_cell(Point p, std::pair<int, int> cell) {
+  return p.x > cell.first && p.x < cell.first + 1 && p.y > cell.second && p.y < cell.second + 1;
+}
+
+// Two holes that touch at a corner, and a notch of the outer boundary touching one of them: the
+// loops meet at vertices, and each hole still gets one point inside it.
+TEST(FormatPoly, OneHolePointInsideEachHoleOfTheMesh) {
+  const Mesh mesh = grid_without(4, {{1, 1}, {2, 2}, {3, 3}});
+  const PolyFile poly = parse_poly(format_poly(mesh), "out.poly");
+  ASSERT_EQ(poly.holes.size(), 2u);
+  for (const Point& hole : poly.holes) {
+    EXPECT_FALSE(in_some_triangle(mesh, hole)) << hole.x << " " << hole.y;
+    EXPECT_TRUE(in_cell(hole, {1, 1}) || in_cell(hole, {2, 2})) << hole.x << " " << hole.y;
+  }
+  EXPECT_NE(in_cell(poly.holes[0], {1, 1}), in_cell(poly.holes[1], {1, 1}));
+  ASSERT_EQ(poly.regions.size(), 1u);
+  EXPECT_TRUE(in_some_triangle(mesh, poly.regions[0].point));
+}
+
+// An island of mesh inside a hole: one hole point, in the ring around the island, and a region
+// line for the island as for the rest.
+TEST(FormatPoly, IslandInsideAHoleGetsItsOwnRegion) {
+  std::vector<std::pair<int, int>> ring;
+  for (int j = 1; j <= 3; ++j)
+    for (int i = 1; i <= 3; ++i)
+      if (i != 2 || j != 2) ring.emplace_back(i, j);
+  Mesh mesh = grid_without(5, ring);
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+    if (mesh.points[mesh.triangles[t][0]].x == 2 && mesh.points[mesh.triangles[t][0]].y == 2)
+      mesh.triangle_regions[t] = 7;
+  mesh.region_attributes = {0.5, 1, 2, 3, 4, 5, 6, 7.25};
+  const PolyFile poly = parse_poly(format_poly(mesh, 0), "out.poly");
+  ASSERT_EQ(poly.holes.size(), 1u);
+  const Point hole = poly.holes[0];
+  EXPECT_FALSE(in_some_triangle(mesh, hole));
+  EXPECT_TRUE(
+      std::any_of(ring.begin(), ring.end(), [&](auto cell) { return in_cell(hole, cell); }));
+  ASSERT_EQ(poly.regions.size(), 2u);
+  std::vector<double> attributes;
+  for (const auto& region : poly.regions) {
+    EXPECT_TRUE(in_some_triangle(mesh, region.point));
+    EXPECT_EQ(in_cell(region.point, {2, 2}), region.attribute == 7.25);
+    EXPECT_FALSE(region.has_max_area);
+    attributes.push_back(region.attribute);
+  }
+  std::sort(attributes.begin(), attributes.end());
+  EXPECT_EQ(attributes, (std::vector<double>{0.5, 7.25}));
+}
+
+// Meshed again from its .poly, a mesh with holes and sub-domains covers the same area in each
+// sub-domain: without the hole points the holes would be filled.
+TEST(FormatPoly, MeshingTheWrittenFileCoversTheSameDomain) {
+  const MeshResult original =
+      generate(read_domain_json(testing::source_dir() / "examples/multi_region.json"));
+  const PolyFile poly = parse_poly(format_poly(original.mesh), "out.poly");
+  EXPECT_GE(poly.holes.size(), 1u);
+  MeshOptions exact;
+  exact.refine.mode = RefineMode::kNone;
+  const MeshResult again = generate(domain_from_poly(poly).domain, exact);
+  const auto areas = [](const Mesh& mesh) {
+    std::map<double, double> by_attribute;
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+      const Point a = mesh.points[mesh.triangles[t][0]], b = mesh.points[mesh.triangles[t][1]],
+                  c = mesh.points[mesh.triangles[t][2]];
+      const int region = mesh.triangle_regions[t];
+      const double attribute = mesh.region_attributes.empty()
+                                   ? region
+                                   : mesh.region_attributes[static_cast<std::size_t>(region)];
+      by_attribute[attribute] += 0.5 * ((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
+    }
+    return by_attribute;
+  };
+  const auto before = areas(original.mesh);
+  const auto after = areas(again.mesh);
+  ASSERT_EQ(after.size(), before.size());
+  for (const auto& [attribute, area] : before) {
+    ASSERT_TRUE(after.count(attribute)) << attribute;
+    EXPECT_NEAR(after.at(attribute), area, 1e-9 * area) << attribute;
+  }
 }
 
 TEST(FormatEdge, EveryEdgeOnceWithTriangleMarkers) {

@@ -162,8 +162,11 @@ std::string format_node(const Mesh& mesh, int first_index = 1);
 // nodes opposite corners 1, 2, 3, as Triangle's -o2 writes them); the region id as the one
 // triangle attribute when the mesh has regions.
 std::string format_ele(const Mesh& mesh, int first_index = 1);
-// .poly: the vertices (as in format_node), the segments with their markers, no holes. A mesh
-// records no hole points, so the file describes the meshed domain's segments, not its holes.
+// .poly: the vertices (as in format_node), the segments with their markers, and, when every
+// boundary edge of the mesh is a segment, a point inside each hole and one region line per part
+// of the mesh that the segments bound (its point inside a triangle of the part, its attribute
+// the one the .ele file gives those triangles, no area bound): Triangle, or planemesh, meshing
+// the file covers the same domain with the same regions. A mesh with no triangles has none.
 std::string format_poly(const Mesh& mesh, int first_index = 1);
 // .edge: every edge of the mesh once, with a marker chosen as Triangle does: the marker of the
 // segment on it when that is nonzero, otherwise 1 on the boundary and 0 inside.
