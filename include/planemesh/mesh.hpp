@@ -5,9 +5,10 @@
 // 6-node (second-order) triangles, made by make_quadratic (curvilinear.hpp), keep their three
 // corners in `triangles` and add `midside_nodes`: mid-side node k lies on edge k, the edge
 // opposite corner k (from corner k + 1 to corner k + 2), like neighbour k and like the 4th to
-// 6th nodes of Triangle's -o2 .ele files. Mid-side nodes are ordinary points, numbered after
-// every corner node in the order the triangles first reach them. Each segment then carries the
-// mid-side node of its edge. Writers reorder the nodes into each format's own convention.
+// 6th nodes of Triangle's -o2 .ele files. Mid-side nodes are ordinary points, numbered among
+// the corners: each right after the higher-numbered corner of its edge, the corners keeping
+// their order, so that a renumbered mesh keeps its band for 6-node elements too. Each segment
+// then carries the mid-side node of its edge. Writers reorder the nodes into each format's own convention.
 // A second-order mesh is final: renumber() and the other stages work on 3-node meshes only.
 #pragma once
 

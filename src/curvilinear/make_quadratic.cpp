@@ -231,6 +231,58 @@ class Repair {
   int steps_;
 };
 
+// Numbers every mid-side node right after the higher corner of its edge, the corners keeping
+// their order: an element's nodes then span about the numbers its corners spanned, scaled by
+// the ratio of all nodes to corners, so the renumbering's band and profile carry over to the
+// matrix of the 6-node elements. (Numbered after all corners, a mid-side node would sit a whole
+// corner count away from its corners.) Nodes with the same corner keep the order the triangles
+// reached them in.
+void interleave_midside_nodes(Mesh& mesh, VertexId first_midside) {
+  const std::size_t n = mesh.points.size();
+  std::vector<VertexId> anchor(n);
+  for (VertexId v = 0; v < first_midside; ++v) anchor[v] = v;
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    for (std::size_t k = 0; k < 3; ++k) {
+      anchor[mesh.midside_nodes[t][k]] =
+          std::max(mesh.triangles[t][next(k)], mesh.triangles[t][prev(k)]);
+    }
+  }
+  for (const MeshSegment& s : mesh.segments) anchor[s.midside] = std::max(s.a, s.b);
+  // A counting sort by anchor; a corner comes first among the nodes anchored to it.
+  std::vector<std::size_t> slot(std::size_t{first_midside} + 1, 0);
+  for (VertexId v = 0; v < n; ++v) ++slot[anchor[v] + 1];
+  for (std::size_t v = 0; v < first_midside; ++v) slot[v + 1] += slot[v];
+  std::vector<VertexId> new_id(n);
+  for (VertexId v = 0; v < n; ++v) new_id[v] = static_cast<VertexId>(slot[anchor[v]]++);
+
+  std::vector<Point> points(n);
+  for (std::size_t v = 0; v < n; ++v) points[new_id[v]] = mesh.points[v];
+  mesh.points.swap(points);
+  if (!mesh.point_markers.empty()) {
+    std::vector<int> markers(n);
+    for (std::size_t v = 0; v < n; ++v) markers[new_id[v]] = mesh.point_markers[v];
+    mesh.point_markers.swap(markers);
+  }
+  if (mesh.attribute_count > 0) {
+    const auto width = static_cast<std::size_t>(mesh.attribute_count);
+    std::vector<double> attributes(mesh.point_attributes.size());
+    for (std::size_t v = 0; v < n; ++v) {
+      std::copy_n(mesh.point_attributes.begin() + static_cast<std::ptrdiff_t>(v * width), width,
+                  attributes.begin() + static_cast<std::ptrdiff_t>(new_id[v] * width));
+    }
+    mesh.point_attributes.swap(attributes);
+  }
+  for (auto& corners : mesh.triangles)
+    for (VertexId& v : corners) v = new_id[v];
+  for (auto& nodes : mesh.midside_nodes)
+    for (VertexId& v : nodes) v = new_id[v];
+  for (MeshSegment& s : mesh.segments) {
+    s.a = new_id[s.a];
+    s.b = new_id[s.b];
+    s.midside = new_id[s.midside];
+  }
+}
+
 }  // namespace
 
 CurvilinearResult make_quadratic(Mesh& mesh, const Domain& domain,
@@ -322,6 +374,7 @@ CurvilinearResult make_quadratic(Mesh& mesh, const Domain& domain,
              " triangles keep a positive Jacobian: refine the boundary where the curve bends "
              "sharply within one element"});
   }
+  interleave_midside_nodes(mesh, first);
   stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

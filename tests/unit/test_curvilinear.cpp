@@ -225,12 +225,23 @@ TEST(Curvilinear, AnnulusNodesLieOnTheCirclesAndTheAreaImproves) {
   quadratic.order = 2;
   const MeshResult p1 = generate(annulus(outer, inner), linear);
   const MeshResult p2 = generate(annulus(outer, inner), quadratic);
-  ASSERT_EQ(p1.mesh.triangles, p2.mesh.triangles);
   const Mesh& mesh = p2.mesh;
+  // The corners keep their order among the nodes: the k-th corner of p2 is vertex k of p1.
+  std::vector<bool> is_corner(mesh.points.size(), false);
+  for (const auto& t : mesh.triangles)
+    for (const VertexId v : t) is_corner[v] = true;
+  std::vector<VertexId> corner_of;
+  for (VertexId v = 0; v < mesh.points.size(); ++v)
+    if (is_corner[v]) corner_of.push_back(v);
+  ASSERT_EQ(corner_of.size(), p1.mesh.points.size());
+  std::vector<std::array<VertexId, 3>> renamed = p1.mesh.triangles;
+  for (auto& t : renamed)
+    for (VertexId& v : t) v = corner_of[v];
+  ASSERT_EQ(renamed, mesh.triangles);
   expect_positive_jacobians(mesh);
   EXPECT_EQ(p2.curvilinear.moved_midside_nodes, 0u);
   EXPECT_EQ(p2.curvilinear.curved_midside_nodes, mesh.segments.size());
-  // Every edge has one mid-side node, numbered after the corners.
+  // Every edge has one mid-side node, numbered right after the higher corner of its edge.
   const std::size_t corners = p1.mesh.points.size();
   std::set<std::pair<VertexId, VertexId>> edges;
   for (const auto& t : mesh.triangles) {
@@ -240,8 +251,15 @@ TEST(Curvilinear, AnnulusNodesLieOnTheCirclesAndTheAreaImproves) {
   }
   EXPECT_EQ(p2.curvilinear.midside_nodes, edges.size());
   ASSERT_EQ(mesh.points.size(), corners + p2.curvilinear.midside_nodes);
-  for (const auto& m : mesh.midside_nodes) {
-    for (const VertexId v : m) EXPECT_GE(v, corners);
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    for (std::size_t k = 0; k < 3; ++k) {
+      const VertexId m = mesh.midside_nodes[t][k];
+      const VertexId higher =
+          std::max(mesh.triangles[t][(k + 1) % 3], mesh.triangles[t][(k + 2) % 3]);
+      EXPECT_FALSE(is_corner[m]);
+      EXPECT_GT(m, higher);
+      for (VertexId v = higher + 1; v < m; ++v) EXPECT_FALSE(is_corner[v]) << m << " " << higher;
+    }
   }
   for (const MeshSegment& s : mesh.segments) {
     const Point& p = mesh.points[s.midside];
