@@ -2,11 +2,13 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <optional>
 #include <span>
 #include <sstream>
 
 #include <sys/resource.h>
 
+#include "pipeline/local_frame.hpp"
 #include "planemesh/delaunay.hpp"
 #include "planemesh/pipeline.hpp"
 #include "planemesh/regions.hpp"
@@ -155,6 +157,141 @@ void report_refinement(const RefineStats& stats, const RefineOptions& options,
   }
 }
 
+// A run in the local frame whose outcome cannot stand in the input's coordinates: the stages
+// run again in those.
+struct FrameFallback {};
+
+// What one run of the stages meshes: the repaired domain in the input's coordinates, and the
+// domain, faces and options the stages see (the same, or all three in the local frame).
+struct StageInput {
+  const RepairResult& repaired;
+  const Domain& domain;
+  const Subdivision& faces;
+  const MeshOptions& options;
+  const detail::LocalFrame* frame = nullptr;  // none: the input's coordinates
+};
+
+// Runs every stage after validation into `result`, which holds the domain stage. Stages already
+// shown to the observer by an earlier run (`reported`) are not shown again.
+MeshResult run_stages(MeshResult result, const StageInput& in, std::size_t input_vertices,
+                      const MeshOptions& options, Clock::time_point started,
+                      std::vector<bool>& reported) {
+  const Domain& domain = in.domain;
+  const MeshOptions& local = in.options;
+  StageMonitor monitor(options.observer.on_progress, options.limits, started);
+  const Discretization* nodes_so_far = nullptr;
+  const BoundaryTriangulation* triangulation_so_far = nullptr;
+  // Records the stage and shows the observer what exists now, in the input's coordinates.
+  const auto stage_done = [&](StageId id, const Stopwatch& since, std::string name,
+                              std::size_t vertices, std::size_t triangles,
+                              const Mesh* mesh = nullptr) {
+    result.stages.push_back(stage_report(since, std::move(name), vertices, triangles));
+    const auto index = static_cast<std::size_t>(id);
+    if (!options.observer.on_stage_end || reported[index]) return;
+    reported[index] = true;
+    std::optional<Discretization> nodes;
+    std::optional<BoundaryTriangulation> triangulation;
+    if (in.frame && nodes_so_far) nodes = detail::to_input(*nodes_so_far, *in.frame);
+    if (in.frame && triangulation_so_far)
+      triangulation = detail::to_input(*triangulation_so_far, *in.frame);
+    options.observer.on_stage_end({id, result.stages.back(), in.repaired.domain, result.faces,
+                                   nodes ? &*nodes : nodes_so_far,
+                                   triangulation ? &*triangulation : triangulation_so_far, mesh});
+  };
+
+  monitor.check_time_before("boundary discretisation");
+  Stopwatch start;
+  const Discretization boundary_nodes = discretize(domain, in.faces, local.discretize);
+  // The discretisation's warnings speak of lengths, which must be the input's.
+  const auto warning = [](const Diagnostic& d) { return d.level == Diagnostic::Level::kWarning; };
+  if (in.frame &&
+      std::any_of(boundary_nodes.diagnostics.begin(), boundary_nodes.diagnostics.end(), warning))
+    throw FrameFallback{};
+  append(result.diagnostics, boundary_nodes.diagnostics);
+  monitor.check_nodes(boundary_nodes.nodes.size(), "boundary discretisation");
+  nodes_so_far = &boundary_nodes;
+  stage_done(StageId::kBoundaryNodes, start, "boundary nodes", boundary_nodes.nodes.size(), 0);
+
+  monitor.check_time_before("Delaunay triangulation");
+  start = Stopwatch{};
+  BoundaryTriangulation boundary =
+      triangulate_boundary_nodes(boundary_nodes, local.boundary.delaunay);
+  // Merged nodes are reported with their coordinates.
+  if (in.frame && !boundary.merged.empty()) throw FrameFallback{};
+  append(result.diagnostics, boundary.diagnostics);
+  triangulation_so_far = &boundary;
+  const auto mesh_stage_done = [&](StageId id, const Stopwatch& since, std::string name) {
+    stage_done(id, since, std::move(name), boundary.mesh.vertex_count(),
+               boundary.mesh.live_triangle_count());
+  };
+  mesh_stage_done(StageId::kDelaunay, start, "delaunay triangulation");
+
+  monitor.check_time_before("boundary recovery");
+  start = Stopwatch{};
+  recover_boundary(boundary, domain, local.boundary.recovery, &monitor);
+  monitor.check_nodes(boundary.mesh.vertex_count() - 4, "boundary recovery");
+  mesh_stage_done(StageId::kRecovery, start, "boundary recovery");
+
+  if (local.refine.mode != RefineMode::kNone) {
+    monitor.check_time_before("refinement");
+    start = Stopwatch{};
+    RefineOptions refine_options = local.refine;
+    refine_options.retriangulation = local.boundary.delaunay.retriangulation;
+    result.refinement = refine(boundary, domain, in.faces, refine_options, &monitor);
+    report_refinement(result.refinement, refine_options, result.diagnostics);
+    mesh_stage_done(StageId::kRefinement, start, "refinement");
+  }
+
+  monitor.check_time_before("removal of obsolete triangles");
+  start = Stopwatch{};
+  (void)remove_obsolete_triangles(boundary, in.faces);
+  mesh_stage_done(StageId::kObsoleteRemoved, start, "obsolete triangles removed");
+
+  if (local.refine.mode != RefineMode::kNone &&
+      (local.improve.until_stable || local.improve.passes > 0)) {
+    monitor.check_time_before("improvement");
+    start = Stopwatch{};
+    ImproveOptions improve_options = local.improve;
+    if (local.refine.mode == RefineMode::kGuaranteed) {
+      improve_options.min_angle_degrees =
+          std::max(improve_options.min_angle_degrees, local.refine.min_angle_degrees);
+      improve_area_bounds(improve_options, local.refine, domain, in.faces);
+    }
+    result.improvement = improve_mesh(boundary, domain, improve_options, &monitor);
+    mesh_stage_done(StageId::kImprovement, start, "improvement");
+  }
+  triangulation_so_far = nullptr;
+
+  monitor.check_time_before("renumbering");
+  result.mesh = to_mesh(boundary.mesh);
+  add_segments(result.mesh, boundary, domain);
+  restore_input_numbering(result.mesh, in.repaired, input_vertices);
+  result.mesh.region_attributes = region_attributes(domain, in.faces);
+
+  start = Stopwatch{};
+  if (local.renumber == RenumberMethod::kNone) order_added_nodes(result.mesh, input_vertices);
+  result.renumbering = renumber(result.mesh, local.renumber);
+  if (in.frame) {
+    detail::move_to_input(result.mesh, *in.frame, domain, in.repaired.domain);
+    // Rounding onto the input's doubles can flatten or turn over a small triangle.
+    if (!detail::all_counter_clockwise(result.mesh)) throw FrameFallback{};
+  }
+  stage_done(StageId::kRenumbering, start, "renumbering", result.mesh.vertex_count(),
+             result.mesh.triangle_count(), &result.mesh);
+
+  if (local.order == 2) {
+    monitor.check_time_before("curvilinear elements");
+    start = Stopwatch{};
+    CurvilinearResult curvilinear =
+        make_quadratic(result.mesh, in.repaired.domain, options.curvilinear);
+    append(result.diagnostics, curvilinear.diagnostics);
+    result.curvilinear = curvilinear.stats;
+    stage_done(StageId::kCurvilinear, start, "curvilinear elements", result.mesh.vertex_count(),
+               result.mesh.triangle_count(), &result.mesh);
+  }
+  return result;
+}
+
 }  // namespace
 
 MeshResult generate(const Domain& input, const MeshOptions& options) {
@@ -163,9 +300,8 @@ MeshResult generate(const Domain& input, const MeshOptions& options) {
                 "the element order must be 1 or 2, not " + std::to_string(options.order));
   }
   MeshResult result;
-  Stopwatch start;
-  StageMonitor monitor(options.observer.on_progress, options.limits, start.wall);
-  RepairResult repaired =
+  const Stopwatch start;
+  const RepairResult repaired =
       repair_domain(options.convex_hull ? enclose_in_convex_hull(input) : input);
   append(result.diagnostics, repaired.diagnostics);
   const Domain& domain = repaired.domain;
@@ -183,6 +319,7 @@ MeshResult generate(const Domain& input, const MeshOptions& options) {
                     " edges bound no region); to mesh the convex hull of open linework, set "
                     "MeshOptions::convex_hull (the CLI's --convex-hull, Triangle's -c)");
   }
+  detail::check_resolution(domain);
   // Triangle ignores hole and region points outside every region, and real files rely on it.
   for (const std::size_t seed : result.faces.faces[kUnboundedFace].seeds) {
     const Region& region = domain.regions[seed];
@@ -192,100 +329,42 @@ MeshResult generate(const Domain& input, const MeshOptions& options) {
          << ", " << region.seed.y << ") lies outside every region: ignored";
     result.diagnostics.push_back({Diagnostic::Level::kWarning, text.str()});
   }
-  const Discretization* nodes_so_far = nullptr;
-  const BoundaryTriangulation* triangulation_so_far = nullptr;
-  // Records the stage and shows the observer what exists now.
-  const auto stage_done = [&](StageId id, const Stopwatch& since, std::string name,
-                              std::size_t vertices, std::size_t triangles,
-                              const Mesh* mesh = nullptr) {
-    result.stages.push_back(stage_report(since, std::move(name), vertices, triangles));
-    if (options.observer.on_stage_end) {
-      options.observer.on_stage_end({id, result.stages.back(), domain, result.faces, nodes_so_far,
-                                     triangulation_so_far, mesh});
+  result.stages.push_back(stage_report(start, "domain", domain.vertices.size(), 0));
+  std::vector<bool> reported(static_cast<std::size_t>(StageId::kCurvilinear) + 1, false);
+  if (options.observer.on_stage_end) {
+    reported[static_cast<std::size_t>(StageId::kDomain)] = true;
+    options.observer.on_stage_end(
+        {StageId::kDomain, result.stages.back(), domain, result.faces, nullptr, nullptr, nullptr});
+  }
+
+  const std::size_t input_vertices = input.vertices.size();
+  if (const std::optional<detail::LocalFrame> frame = detail::frame_of(domain)) {
+    const Domain local_domain = detail::to_local(domain, *frame);
+    std::optional<Subdivision> local_faces;
+    if (detail::exact_in_frame(domain, *frame)) {
+      local_faces = compute_subdivision(local_domain);
+    } else {
+      // Each coordinate is rounded in the frame, which can move a vertex onto or across an edge
+      // that passes within an ulp of it: the local domain must be valid in its own right.
+      DomainReport local_report = validate(local_domain);
+      if (local_report.ok()) local_faces = std::move(local_report.subdivision);
     }
-  };
-  stage_done(StageId::kDomain, start, "domain", domain.vertices.size(), 0);
-
-  monitor.check_time_before("boundary discretisation");
-  start = Stopwatch{};
-  const Discretization boundary_nodes = discretize(domain, result.faces, options.discretize);
-  append(result.diagnostics, boundary_nodes.diagnostics);
-  monitor.check_nodes(boundary_nodes.nodes.size(), "boundary discretisation");
-  nodes_so_far = &boundary_nodes;
-  stage_done(StageId::kBoundaryNodes, start, "boundary nodes", boundary_nodes.nodes.size(), 0);
-
-  monitor.check_time_before("Delaunay triangulation");
-  start = Stopwatch{};
-  BoundaryTriangulation boundary =
-      triangulate_boundary_nodes(boundary_nodes, options.boundary.delaunay);
-  append(result.diagnostics, boundary.diagnostics);
-  triangulation_so_far = &boundary;
-  const auto mesh_stage_done = [&](StageId id, const Stopwatch& since, std::string name) {
-    stage_done(id, since, std::move(name), boundary.mesh.vertex_count(),
-               boundary.mesh.live_triangle_count());
-  };
-  mesh_stage_done(StageId::kDelaunay, start, "delaunay triangulation");
-
-  monitor.check_time_before("boundary recovery");
-  start = Stopwatch{};
-  recover_boundary(boundary, domain, options.boundary.recovery, &monitor);
-  monitor.check_nodes(boundary.mesh.vertex_count() - 4, "boundary recovery");
-  mesh_stage_done(StageId::kRecovery, start, "boundary recovery");
-
-  if (options.refine.mode != RefineMode::kNone) {
-    monitor.check_time_before("refinement");
-    start = Stopwatch{};
-    RefineOptions refine_options = options.refine;
-    refine_options.retriangulation = options.boundary.delaunay.retriangulation;
-    result.refinement = refine(boundary, domain, result.faces, refine_options, &monitor);
-    report_refinement(result.refinement, refine_options, result.diagnostics);
-    mesh_stage_done(StageId::kRefinement, start, "refinement");
-  }
-
-  monitor.check_time_before("removal of obsolete triangles");
-  start = Stopwatch{};
-  (void)remove_obsolete_triangles(boundary, result.faces);
-  mesh_stage_done(StageId::kObsoleteRemoved, start, "obsolete triangles removed");
-
-  if (options.refine.mode != RefineMode::kNone &&
-      (options.improve.until_stable || options.improve.passes > 0)) {
-    monitor.check_time_before("improvement");
-    start = Stopwatch{};
-    ImproveOptions improve_options = options.improve;
-    if (options.refine.mode == RefineMode::kGuaranteed) {
-      improve_options.min_angle_degrees =
-          std::max(improve_options.min_angle_degrees, options.refine.min_angle_degrees);
-      improve_area_bounds(improve_options, options.refine, domain, result.faces);
+    if (local_faces && detail::same_faces(*local_faces, result.faces)) {
+      const MeshOptions local_options = detail::to_local(options, *frame);
+      try {
+        return run_stages(result, {repaired, local_domain, *local_faces, local_options, &*frame},
+                          input_vertices, options, start.wall, reported);
+      } catch (const FrameFallback&) {
+      } catch (const Error& e) {
+        // Other errors come again from the run in the input's coordinates, which names them in
+        // those; the limits would only be reached again.
+        if (e.code() == ErrorCode::kResourceLimit) throw;
+      }
     }
-    result.improvement = improve_mesh(boundary, domain, improve_options, &monitor);
-    mesh_stage_done(StageId::kImprovement, start, "improvement");
   }
-  triangulation_so_far = nullptr;
-
-  monitor.check_time_before("renumbering");
-  result.mesh = to_mesh(boundary.mesh);
-  add_segments(result.mesh, boundary, domain);
-  restore_input_numbering(result.mesh, repaired, input.vertices.size());
-  result.mesh.region_attributes = region_attributes(domain, result.faces);
-
-  start = Stopwatch{};
-  if (options.renumber == RenumberMethod::kNone) {
-    order_added_nodes(result.mesh, input.vertices.size());
-  }
-  result.renumbering = renumber(result.mesh, options.renumber);
-  stage_done(StageId::kRenumbering, start, "renumbering", result.mesh.vertex_count(),
-             result.mesh.triangle_count(), &result.mesh);
-
-  if (options.order == 2) {
-    monitor.check_time_before("curvilinear elements");
-    start = Stopwatch{};
-    CurvilinearResult curvilinear = make_quadratic(result.mesh, domain, options.curvilinear);
-    append(result.diagnostics, curvilinear.diagnostics);
-    result.curvilinear = curvilinear.stats;
-    stage_done(StageId::kCurvilinear, start, "curvilinear elements", result.mesh.vertex_count(),
-               result.mesh.triangle_count(), &result.mesh);
-  }
-  return result;
+  const Subdivision faces = result.faces;
+  return run_stages(std::move(result), {repaired, domain, faces, options}, input_vertices, options,
+                    start.wall, reported);
 }
 
 }  // namespace planemesh

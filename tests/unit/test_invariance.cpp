@@ -349,6 +349,199 @@ TEST(Invariance, TranslatedAndScaledDomainsGiveEquivalentMeshes) {
   }
 }
 
+// -- The same mesh in every frame -----------------------------------------------------------
+
+// generate() meshes in a frame of the domain's own (its vertices' lower left corner moved to the
+// origin, divided by their extent): a domain whose transformed coordinates are exact lands on the
+// same local domain and gives the same mesh, node for node and triangle for triangle. The
+// domains below lie on multiples of an eighth of u = 5^6 / 2^10: their coordinates are multiples
+// of 2^-13 (exact at 1e12, where doubles are 2^-13 apart), their multiples of 1e6 need few
+// bits, and divided by 1e6 they are multiples of 2^-19.
+constexpr double kGrid = 15625.0 / 1024.0;
+
+Point on_grid(double x, double y) {
+  return {x * kGrid, y * kGrid};
+}
+
+// Straight edges and circular arcs: a square with a round hole.
+Domain grid_square_with_round_hole() {
+  Domain d;
+  std::vector<VertexId> outer;
+  for (const Point p : {on_grid(0, 0), on_grid(10, 0), on_grid(10, 10), on_grid(0, 10)})
+    outer.push_back(d.add_vertex(p));
+  close_loop(d, outer, FilledSide::kLeft);
+  const VertexId right = d.add_vertex(on_grid(6.5, 5));
+  const VertexId left = d.add_vertex(on_grid(3.5, 5));
+  d.add_edge(right, left, CircularArcShape{-1.0});
+  d.add_edge(left, right, CircularArcShape{-1.0});
+  return d;
+}
+
+// Two sub-domains sharing an edge, a square hole, an isolated node and a region with an area
+// bound.
+Domain grid_two_subdomains() {
+  Domain d;
+  const VertexId a = d.add_vertex(on_grid(0, 0)), b = d.add_vertex(on_grid(6, 0)),
+                 c = d.add_vertex(on_grid(12, 0)), dd = d.add_vertex(on_grid(12, 7)),
+                 e = d.add_vertex(on_grid(9, 9)), f = d.add_vertex(on_grid(6, 7)),
+                 g = d.add_vertex(on_grid(3, 9)), h = d.add_vertex(on_grid(0, 7));
+  d.add_edge(a, b);
+  d.add_edge(b, f, StraightShape{}, FilledSide::kBoth);
+  for (const auto& [from, to] : {std::pair{f, g}, {g, h}, {h, a}, {b, c}, {c, dd}, {dd, e}, {e, f}})
+    d.add_edge(from, to);
+  std::vector<VertexId> hole;
+  for (const Point p : {on_grid(1, 2), on_grid(1, 5), on_grid(4, 5), on_grid(4, 2)})
+    hole.push_back(d.add_vertex(p));
+  close_loop(d, hole, FilledSide::kLeft);
+  d.add_vertex(on_grid(2.5, 6.5), 2.0);
+  d.regions.push_back(
+      {.seed = on_grid(9, 3), .name = "right", .attribute = 2.0, .max_area = 0.5 * kGrid * kGrid});
+  return d;
+}
+
+// A tip of atan(0.875 / 10), 5 degrees, between two long edges.
+Domain grid_sharp_corner() {
+  Domain d;
+  std::vector<VertexId> loop;
+  for (const Point p : {on_grid(1, 2), on_grid(11, 2), on_grid(12, 5), on_grid(11, 2.875)})
+    loop.push_back(d.add_vertex(p));
+  close_loop(d, loop, FilledSide::kLeft);
+  return d;
+}
+
+// An elliptic arc over a B-spline, with a free edge inside.
+Domain grid_curved() {
+  Domain d;
+  const VertexId a = d.add_vertex(on_grid(0, 4)), b = d.add_vertex(on_grid(12, 4));
+  BSplineShape spline;
+  spline.control_points = {on_grid(0, 4), on_grid(3, 0), on_grid(9, 0), on_grid(12, 4)};
+  spline.knots = clamped_uniform_knots(3, 4);
+  spline.t_end = spline.knots.back();
+  d.add_edge(a, b, spline);
+  d.add_edge(b, a,
+             EllipticArcShape{.center = on_grid(6, 4),
+                              .semi_axis_a = 6 * kGrid,
+                              .semi_axis_b = 3 * kGrid,
+                              .rotation = 0.0,
+                              .start_angle = 0.0,
+                              .end_angle = std::numbers::pi});
+  d.add_edge(d.add_vertex(on_grid(4, 4)), d.add_vertex(on_grid(8, 4)), StraightShape{},
+             FilledSide::kBoth);
+  return d;
+}
+
+const Case kGridCases[] = {{"round_hole", grid_square_with_round_hole},
+                           {"two_subdomains", grid_two_subdomains},
+                           {"sharp_corner", grid_sharp_corner},
+                           {"curved", grid_curved}};
+
+// p -> p * multiplier / divisor + offset, each operation rounded once: exact on the grid.
+struct ExactTransform {
+  std::string name;
+  double multiplier = 1.0;
+  double divisor = 1.0;
+  Point offset{};
+
+  [[nodiscard]] double length(double l) const { return l * multiplier / divisor; }
+  [[nodiscard]] Point apply(Point p) const {
+    return {length(p.x) + offset.x, length(p.y) + offset.y};
+  }
+};
+
+Domain transformed(const Domain& domain, const ExactTransform& f) {
+  Domain out = domain;
+  for (DomainVertex& v : out.vertices) v.position = f.apply(v.position);
+  for (DomainEdge& e : out.edges) {
+    if (auto* ellipse = std::get_if<EllipticArcShape>(&e.shape)) {
+      ellipse->center = f.apply(ellipse->center);
+      ellipse->semi_axis_a = f.length(ellipse->semi_axis_a);
+      ellipse->semi_axis_b = f.length(ellipse->semi_axis_b);
+    } else if (auto* spline = std::get_if<BSplineShape>(&e.shape)) {
+      for (Point& p : spline->control_points) p = f.apply(p);
+    }
+  }
+  for (Region& r : out.regions) {
+    r.seed = f.apply(r.seed);
+    if (r.max_area) *r.max_area = f.length(f.length(*r.max_area));
+  }
+  return out;
+}
+
+const ExactTransform kExactTransforms[] = {
+    {"translated by (1e7, -1e7)", 1.0, 1.0, {1e7, -1e7}},
+    {"translated by (1e12, 1e12)", 1.0, 1.0, {1e12, 1e12}},
+    {"scaled by 1e-6", 1.0, 1e6, {}},
+    {"scaled by 1e6", 1e6, 1.0, {}},
+};
+
+void expect_same_mesh(const Mesh& base, const Mesh& moved, const ExactTransform& f,
+                      const std::string& label) {
+  ASSERT_EQ(moved.points.size(), base.points.size()) << label;
+  ASSERT_EQ(moved.triangles.size(), base.triangles.size()) << label;
+  ASSERT_EQ(moved.segments.size(), base.segments.size()) << label;
+  EXPECT_EQ(moved.triangles, base.triangles) << label;
+  EXPECT_EQ(moved.triangle_regions, base.triangle_regions) << label;
+  EXPECT_EQ(moved.point_markers, base.point_markers) << label;
+  for (std::size_t s = 0; s < base.segments.size(); ++s) {
+    EXPECT_EQ(moved.segments[s].a, base.segments[s].a) << label << " segment " << s;
+    EXPECT_EQ(moved.segments[s].b, base.segments[s].b) << label << " segment " << s;
+  }
+  EXPECT_EQ(not_counter_clockwise(moved), 0u) << label;
+  // Both meshes are the local mesh mapped back, each rounded once more in its own frame.
+  const double magnitude =
+      std::max(std::abs(f.offset.x), std::abs(f.offset.y)) + f.length(kExtent * kGrid);
+  const double tolerance = 4 * magnitude * std::numeric_limits<double>::epsilon();
+  double worst = 0.0;
+  for (std::size_t v = 0; v < base.points.size(); ++v) {
+    const Point expected = f.apply(base.points[v]);
+    worst = std::max({worst, std::abs(moved.points[v].x - expected.x),
+                      std::abs(moved.points[v].y - expected.y)});
+  }
+  EXPECT_LE(worst, tolerance) << label;
+}
+
+TEST(Invariance, ExactlyTransformedDomainsGiveTheSameMesh) {
+  for (const Case& c : kGridCases) {
+    const Domain domain = c.make();
+    const MeshResult base = generate(domain);
+    EXPECT_GT(base.refinement.inserted_nodes, 0u) << c.name;
+    for (const ExactTransform& f : kExactTransforms) {
+      const MeshResult moved = generate(transformed(domain, f));
+      expect_same_mesh(base.mesh, moved.mesh, f, std::string(c.name) + " " + f.name);
+      EXPECT_EQ(moved.refinement.inserted_nodes, base.refinement.inserted_nodes) << c.name;
+      EXPECT_EQ(moved.refinement.segment_splits, base.refinement.segment_splits) << c.name;
+    }
+  }
+}
+
+// The same through the other modes: the paper's weighted criterion, no renumbering (input
+// numbers and a Hilbert curve over the added nodes), a global area bound, a requested size.
+TEST(Invariance, ExactlyTransformedDomainsGiveTheSameMeshInEveryMode) {
+  MeshOptions weighted;
+  weighted.refine.mode = RefineMode::kCriterion;
+  weighted.refine.criterion = QualityCriterion::kWeighted;
+  MeshOptions unnumbered;
+  unnumbered.renumber = RenumberMethod::kNone;
+  MeshOptions bounded;
+  bounded.refine.max_area = 0.25 * kGrid * kGrid;
+  bounded.discretize.size = 0.5 * kGrid;
+  for (const Case& c : kGridCases) {
+    const Domain domain = c.make();
+    for (const MeshOptions* options : {&weighted, &unnumbered, &bounded}) {
+      const Mesh base = generate(domain, *options).mesh;
+      for (const ExactTransform& f : kExactTransforms) {
+        MeshOptions moved_options = *options;
+        if (moved_options.refine.max_area)
+          moved_options.refine.max_area = f.length(f.length(*moved_options.refine.max_area));
+        if (moved_options.discretize.size)
+          moved_options.discretize.size = f.length(*moved_options.discretize.size);
+        expect_same_mesh(base, generate(transformed(domain, f), moved_options).mesh, f,
+                         std::string(c.name) + " " + f.name);
+      }
+    }
+  }
+}
+
 // -- Byte-identical output of the command line -----------------------------------------------
 
 // Any dependence on addresses (pointer-keyed containers, hashing of pointers), on uninitialised
