@@ -301,11 +301,38 @@ MeshResult generate(const Domain& input, const MeshOptions& options) {
   }
   MeshResult result;
   const Stopwatch start;
-  const RepairResult repaired =
-      repair_domain(options.convex_hull ? enclose_in_convex_hull(input) : input);
+  detail::check_resolution(input);
+  const Domain enclosed = options.convex_hull ? enclose_in_convex_hull(input) : Domain{};
+  const Domain& source = options.convex_hull ? enclosed : input;
+  RepairResult repaired;
+  DomainReport report;
+  // Far beyond unit size the repair's and validation's own arithmetic (grids, areas) leaves the
+  // double range: a domain that needs no repair and breaks no rule is checked scaled by a power
+  // of two, which every predicate decides alike. Anything to report is reported in the input's
+  // coordinates.
+  bool checked = false;
+  if (const int exponent = detail::extreme_exponent(source); exponent != 0) {
+    if (const std::optional<Domain> scaled = detail::scaled_exactly(source, -exponent)) {
+      RepairResult scaled_repair = repair_domain(*scaled);
+      DomainReport scaled_report = validate(scaled_repair.domain);
+      std::optional<Domain> back;
+      if (scaled_repair.diagnostics.empty() && scaled_report.violations.empty())
+        back = detail::scaled_exactly(scaled_repair.domain, exponent);
+      if (back) {
+        repaired = std::move(scaled_repair);
+        repaired.domain = std::move(*back);
+        report = std::move(scaled_report);
+        for (Face& f : report.subdivision->faces) f.area = std::ldexp(f.area, 2 * exponent);
+        checked = true;
+      }
+    }
+  }
+  if (!checked) {
+    repaired = repair_domain(source);
+    report = validate(repaired.domain);
+  }
   append(result.diagnostics, repaired.diagnostics);
   const Domain& domain = repaired.domain;
-  const DomainReport report = validate(domain);
   throw_if_invalid(report);
   for (const Violation& v : report.violations) {
     if (v.severity == Severity::kWarning)
@@ -319,7 +346,6 @@ MeshResult generate(const Domain& input, const MeshOptions& options) {
                     " edges bound no region); to mesh the convex hull of open linework, set "
                     "MeshOptions::convex_hull (the CLI's --convex-hull, Triangle's -c)");
   }
-  detail::check_resolution(domain);
   // Triangle ignores hole and region points outside every region, and real files rely on it.
   for (const std::size_t seed : result.faces.faces[kUnboundedFace].seeds) {
     const Region& region = domain.regions[seed];

@@ -31,10 +31,16 @@ Box vertex_box(const Domain& domain) {
   return box;
 }
 
-// Consecutive doubles across the domain's extent below this leave a mesh with nodes on a grid
-// too coarse for its triangles: at 2^10 steps across a unit square (offset 1e13), the refined
-// nodes, rounded onto the grid, still give a valid mesh; at 2^7 (1e15) they no longer do.
-constexpr double kMinimumStepsAcross = 1024.0;
+// Fewer consecutive doubles across the domain's extent leave its nodes on a grid too coarse for
+// its triangles. A unit square offset by 1e12 (2^13 steps across) gives a mesh that passes the
+// independent checker; offset by 1e13 (2^9 steps) the mesh is still valid by the exact test, but
+// nodes rounded onto the grid lie within the checker's tolerance of edges they do not belong
+// to; at 1e15 (2^3 steps) the boundary nodes no longer fit between the vertices.
+constexpr double kMinimumStepsAcross = 4096.0;
+
+// Beyond 2^+-400 the products of coordinate differences (2^+-800) and their error terms come
+// near the ends of the double range.
+constexpr int kSafeExponent = 400;
 
 // The error of a - b in doubles (Knuth's two-difference): zero exactly when a - b is exact.
 double difference_error(double a, double b) {
@@ -95,6 +101,42 @@ void check_resolution(const Domain& domain) {
        << " representable steps across it, too few for mesh nodes; move the domain nearer to "
           "the origin (subtract a common offset from its coordinates)";
   throw Error(ErrorCode::kDegenerate, text.str());
+}
+
+int extreme_exponent(const Domain& domain) {
+  double magnitude = 0.0;
+  for (const DomainVertex& v : domain.vertices)
+    magnitude = std::max({magnitude, std::abs(v.position.x), std::abs(v.position.y)});
+  if (!(magnitude > 0.0) || !std::isfinite(magnitude)) return 0;
+  const int exponent = std::ilogb(magnitude);
+  return std::abs(exponent) > kSafeExponent ? exponent : 0;
+}
+
+std::optional<Domain> scaled_exactly(const Domain& domain, int exponent) {
+  bool exact = true;
+  const auto scale = [&](double value) {
+    const double scaled = std::ldexp(value, exponent);
+    exact = exact && std::ldexp(scaled, -exponent) == value;
+    return scaled;
+  };
+  const auto scale_point = [&](Point& p) { p = {scale(p.x), scale(p.y)}; };
+  Domain out = domain;
+  for (DomainVertex& v : out.vertices) scale_point(v.position);
+  for (DomainEdge& e : out.edges) {
+    if (auto* ellipse = std::get_if<EllipticArcShape>(&e.shape)) {
+      scale_point(ellipse->center);
+      ellipse->semi_axis_a = scale(ellipse->semi_axis_a);
+      ellipse->semi_axis_b = scale(ellipse->semi_axis_b);
+    } else if (auto* spline = std::get_if<BSplineShape>(&e.shape)) {
+      for (Point& p : spline->control_points) scale_point(p);
+    }
+  }
+  for (Region& r : out.regions) {
+    scale_point(r.seed);
+    if (r.max_area) r.max_area = scale(scale(*r.max_area));
+  }
+  if (!exact) return std::nullopt;
+  return out;
 }
 
 Domain to_local(const Domain& domain, const LocalFrame& frame) {
@@ -188,8 +230,6 @@ void move_to_input(Mesh& mesh, const LocalFrame& frame, const Domain& local_doma
 bool all_counter_clockwise(const Mesh& mesh) {
   double magnitude = 0.0;
   for (const Point p : mesh.points) magnitude = std::max({magnitude, std::abs(p.x), std::abs(p.y)});
-  // Orientation multiplies differences of coordinates: their squares must stay normal doubles.
-  constexpr int kSafeExponent = 400;
   const int exponent = magnitude > 0.0 ? std::ilogb(magnitude) : 0;
   const bool scaled = std::abs(exponent) > kSafeExponent;
   std::vector<Point> points;

@@ -43,6 +43,14 @@ struct LocalFrame {
 // mesh to be represented there, naming the bounding box and the spacing of doubles.
 void check_resolution(const Domain& domain);
 
+// The exponent of a power of two that brings the domain's largest vertex coordinate near 1 when
+// that coordinate lies beyond 2^+-400, where the squares of lengths and the products the
+// predicates form approach the ends of the double range; 0 otherwise.
+[[nodiscard]] int extreme_exponent(const Domain& domain);
+
+// The domain scaled by 2^exponent, or nothing when that is not exact for every coordinate.
+[[nodiscard]] std::optional<Domain> scaled_exactly(const Domain& domain, int exponent);
+
 // The domain in the frame: vertices, arc centres and radii, spline control points, region seeds
 // and area bounds.
 [[nodiscard]] Domain to_local(const Domain& domain, const LocalFrame& frame);
