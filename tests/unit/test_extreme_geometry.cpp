@@ -332,6 +332,58 @@ TEST(ExtremeGeometry, FarFromTheOriginAndScaled) {
   }
 }
 
+// Scales to the ends of the double range: the stages run in the domain's own frame (unit
+// extent), and the repair and validation of a domain beyond 2^+-400 on a copy scaled by a power
+// of two. The mesh is checked scaled back by a power of two (exact), where areas and angles are
+// representable; the decimal scales round the input, so the counts may differ from the unit
+// square's a little.
+TEST(ExtremeGeometry, ScalesToTheEndsOfTheDoubleRange) {
+  const Mesh unit = generate(unit_square_with_hole(1, {}).domain()).mesh;
+  for (const double scale : {1e-307, 1e-300, 1e-150, 1e150, 1e300, 1e307, 0x1p-1000, 0x1p1000}) {
+    const Mesh mesh = generate(unit_square_with_hole(scale, {}).domain()).mesh;
+    const int exponent = std::ilogb(scale);
+    Mesh rescaled = mesh;
+    for (Point& p : rescaled.points) p = {std::ldexp(p.x, -exponent), std::ldexp(p.y, -exponent)};
+    const auto problems =
+        check_triangulation(rebuilt(rescaled), {.delaunay = DelaunayCheck::kNone});
+    EXPECT_TRUE(problems.empty()) << scale << ": " << (problems.empty() ? "" : problems.front());
+    double area = 0.0;
+    for (const auto& t : rescaled.triangles) area += triangle_area(rescaled, t);
+    const double factor = std::ldexp(scale, -exponent);
+    EXPECT_NEAR(area, unit_square_with_hole_area() * factor * factor, 1e-9) << scale;
+    EXPECT_GE(quality_stats(rescaled).min_angle, 30.0 - 1e-9) << scale;
+    const auto near = [](std::size_t a, std::size_t b) {
+      return 20 * std::max(a, b) <= 21 * std::min(a, b);
+    };
+    EXPECT_PRED2(near, mesh.points.size(), unit.points.size()) << scale;
+    if (factor == 1.0) {
+      EXPECT_EQ(mesh.triangles, unit.triangles) << scale;
+      EXPECT_TRUE(rescaled.points == unit.points) << scale;
+    }
+  }
+}
+
+// So far from the origin that the unit square spans fewer than 4096 doubles, a mesh cannot be
+// represented there: refused with the box and the spacing of doubles named.
+TEST(ExtremeGeometry, TooFarFromTheOriginForItsExtentIsRefusedByName) {
+  for (const double offset : {1e13, 1e16}) {
+    try {
+      (void)generate(unit_square_with_hole(1, {offset, offset}).domain());
+      ADD_FAILURE() << "the unit square offset by " << offset << " was meshed";
+    } catch (const Error& error) {
+      EXPECT_EQ(error.code(), ErrorCode::kDegenerate) << offset;
+      const std::string message = error.what();
+      EXPECT_NE(message.find("consecutive doubles are"), std::string::npos) << message;
+      EXPECT_NE(message.find(offset == 1e13 ? "(10000000000000, 10000000000000)"
+                                            : "(10000000000000000, 10000000000000000)"),
+                std::string::npos)
+          << message;
+    }
+  }
+  const Mesh mesh = generate(unit_square_with_hole(1, {1e12, 1e12}).domain()).mesh;
+  EXPECT_GT(mesh.triangles.size(), 1000u);
+}
+
 // --- small angles and narrow gaps ---------------------------------------------------------
 
 // A quadrilateral whose corner at the origin measures `degrees`, between sides of length 10.
