@@ -111,8 +111,12 @@ struct MeshResult {
   Diagnostics diagnostics;
 };
 
-// Runs every stage. Throws Error(kInvalidDomain) with every violation when the domain is
-// invalid or has no filled face, Error(kInvalidInput) for an order other than 1 or 2,
+// Runs every stage. The stages after validation run in the domain's own frame (its vertices'
+// bounding box moved to the origin and divided by its extent), so that a domain translated or
+// scaled exactly onto doubles gives the same mesh, mapped; see docs/robustness.md. Throws
+// Error(kInvalidDomain) with every violation when the domain is invalid or has no filled face,
+// Error(kDegenerate) when its extent spans fewer than 4096 doubles at its coordinates (too far
+// from the origin for its size), Error(kInvalidInput) for an order other than 1 or 2,
 // Error(kResourceLimit) when a limit of options.limits is reached (the message names the stage
 // and what it had done), and the errors of the stages otherwise.
 [[nodiscard]] MeshResult generate(const Domain& domain, const MeshOptions& options = {});
