@@ -157,6 +157,25 @@ void report_refinement(const RefineStats& stats, const RefineOptions& options,
   }
 }
 
+// The faces of the domain in the frame, or nothing when the frame cannot be used. An exact map
+// keeps every predicate's decision, and so the faces; a rounded one can move a vertex onto or
+// across an edge that passes within an ulp of it, so the local domain must then be valid in its
+// own right, with the same faces.
+std::optional<Subdivision> faces_in_frame(const Domain& domain, const Domain& local_domain,
+                                          const Subdivision& faces,
+                                          const detail::LocalFrame& frame) {
+  std::optional<Subdivision> local;
+  if (detail::exact_in_frame(domain, frame)) {
+    local = faces;
+    for (Face& f : local->faces) f.area = frame.area_to_local(f.area);
+    return local;
+  }
+  DomainReport report = validate(local_domain);
+  if (report.ok() && detail::same_faces(*report.subdivision, faces))
+    local = std::move(report.subdivision);
+  return local;
+}
+
 // A run in the local frame whose outcome cannot stand in the input's coordinates: the stages
 // run again in those.
 struct FrameFallback {};
@@ -355,6 +374,13 @@ MeshResult generate(const Domain& input, const MeshOptions& options) {
          << ", " << region.seed.y << ") lies outside every region: ignored";
     result.diagnostics.push_back({Diagnostic::Level::kWarning, text.str()});
   }
+  const std::optional<detail::LocalFrame> frame = detail::frame_of(domain);
+  std::optional<Domain> local_domain;
+  std::optional<Subdivision> local_faces;
+  if (frame) {
+    local_domain = detail::to_local(domain, *frame);
+    local_faces = faces_in_frame(domain, *local_domain, result.faces, *frame);
+  }
   result.stages.push_back(stage_report(start, "domain", domain.vertices.size(), 0));
   std::vector<bool> reported(static_cast<std::size_t>(StageId::kCurvilinear) + 1, false);
   if (options.observer.on_stage_end) {
@@ -364,28 +390,16 @@ MeshResult generate(const Domain& input, const MeshOptions& options) {
   }
 
   const std::size_t input_vertices = input.vertices.size();
-  if (const std::optional<detail::LocalFrame> frame = detail::frame_of(domain)) {
-    const Domain local_domain = detail::to_local(domain, *frame);
-    std::optional<Subdivision> local_faces;
-    if (detail::exact_in_frame(domain, *frame)) {
-      local_faces = compute_subdivision(local_domain);
-    } else {
-      // Each coordinate is rounded in the frame, which can move a vertex onto or across an edge
-      // that passes within an ulp of it: the local domain must be valid in its own right.
-      DomainReport local_report = validate(local_domain);
-      if (local_report.ok()) local_faces = std::move(local_report.subdivision);
-    }
-    if (local_faces && detail::same_faces(*local_faces, result.faces)) {
-      const MeshOptions local_options = detail::to_local(options, *frame);
-      try {
-        return run_stages(result, {repaired, local_domain, *local_faces, local_options, &*frame},
-                          input_vertices, options, start.wall, reported);
-      } catch (const FrameFallback&) {
-      } catch (const Error& e) {
-        // Other errors come again from the run in the input's coordinates, which names them in
-        // those; the limits would only be reached again.
-        if (e.code() == ErrorCode::kResourceLimit) throw;
-      }
+  if (local_faces) {
+    const MeshOptions local_options = detail::to_local(options, *frame);
+    try {
+      return run_stages(result, {repaired, *local_domain, *local_faces, local_options, &*frame},
+                        input_vertices, options, start.wall, reported);
+    } catch (const FrameFallback&) {
+    } catch (const Error& e) {
+      // Other errors come again from the run in the input's coordinates, which names them in
+      // those; the limits would only be reached again.
+      if (e.code() == ErrorCode::kResourceLimit) throw;
     }
   }
   const Subdivision faces = result.faces;
