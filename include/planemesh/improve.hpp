@@ -19,7 +19,9 @@
 //        sides; an edge 2-4 whose quadrilateral 1-2-3-4 is strictly convex and has no boundary
 //        vertex is swapped into 1-3 when n2 + n4 - n1 - n3 > 2 (n the current degrees);
 //   2. smoothing of the interior nodes (§6.1, Fig. 21) by the pass's SmoothingMethod, one sweep
-//      in id order (each node sees the new positions of the nodes before it);
+//      along a Hilbert curve over the nodes' positions at the start of the stage, the nodes the
+//      clean-up inserted last in id order (each node sees the new positions of the nodes before
+//      it; neighbours come close together in the sweep, so their coordinates stay in cache);
 //   3. edge swapping by the inner-angle criterion (§6.2, Fig. 23-24): an unconstrained edge is
 //      swapped when the two angles opposite it sum to more than pi -- exactly the incircle test,
 //      decided exactly, which also implies that its quadrilateral is strictly convex (Fig. 24b

@@ -134,6 +134,7 @@ bool remove_node(Context& context, VertexId v, const Ring& ring) {
     return false;
   }
   // v was in these triangles only, so removing them leaves it in no triangle.
+  for (const VertexId u : w) context.star_changes(u);
   std::array<TriangleId, 2> created{};
   retriangulate(mesh, ring.triangles, std::span<const Corners>(fill.data(), fill_size), created);
   if (ring.size() == 3) {
@@ -270,6 +271,9 @@ class DenseSplitter {
       gaining = {mesh_.apex(split), mesh_.apex(split_twin), kInvalid};
       gaining_count = 2;
     }
+    for (std::size_t i = 0; i < seed_count; ++i) {
+      for (const VertexId u : original[i]) context_.star_changes(u);
+    }
     std::array<TriangleId, 4> created{};
     retriangulate(mesh_, std::span<const TriangleId>(seeds.data(), seed_count),
                   std::span<const Corners>(fan.data(), fan_size), created);
@@ -332,7 +336,6 @@ class DenseSplitter {
 }  // namespace
 
 std::size_t remove_sparse_nodes(Context& context) {
-  context.stars_current = false;
   // The candidates are fixed first: a deletion lowers its neighbours' degrees, and letting that
   // cascade within one sweep would thin out whole areas.
   std::vector<VertexId> sparse;
@@ -350,7 +353,6 @@ std::size_t remove_sparse_nodes(Context& context) {
 }
 
 std::size_t split_dense_nodes(Context& context) {
-  context.stars_current = false;
   DenseSplitter splitter(context);
   std::size_t inserted = 0;
   // Nodes inserted by this sweep are not visited by it.

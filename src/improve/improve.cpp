@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "improve/improve_internal.hpp"
+#include "planemesh/delaunay.hpp"
 
 namespace planemesh {
 
@@ -60,6 +61,14 @@ void Context::add_vertex_slot() {
   degree.push_back(0);
   segment_from.push_back(kInvalid);
   segment_to.push_back(kInvalid);
+  const auto v = static_cast<VertexId>(mesh.vertex_count() - 1);
+  place.push_back(static_cast<std::uint32_t>(sweep.size()));
+  sweep.push_back(v);
+  // The star index has no entry for the new node: a walk collects its star.
+  if (stars_current) {
+    star_changed.push_back(0);
+    star_changes(v);
+  }
 }
 
 const Curve& Context::curve(EdgeId edge) {
@@ -171,6 +180,12 @@ void count_degrees(Context& context) {
       ++context.degree[mesh.destination(h)];
     }
   }
+}
+
+void order_sweep(Context& context) {
+  context.sweep = insertion_order(context.mesh.points(), InsertionOrder::kHilbert, 0);
+  context.place.resize(context.sweep.size());
+  for (std::uint32_t i = 0; i < context.sweep.size(); ++i) context.place[context.sweep[i]] = i;
 }
 
 void index_segments(Context& context) {
@@ -327,6 +342,7 @@ ImproveStats improve_mesh(BoundaryTriangulation& boundary, const Domain& domain,
   Context context{boundary.mesh, boundary.segments, domain, options};
   mark_boundary(context);
   count_degrees(context);
+  order_sweep(context);
   index_segments(context);
 
   ImproveStats stats;

@@ -59,16 +59,17 @@ inline constexpr double kAboveEveryAngle = 1.0;
 
 // The triangles around every vertex as the pairs (q, r) that make (v, q, r) counter-clockwise,
 // in no particular order: what smoothing reads for each node, gathered in one sweep over the
-// triangles rather than by a walk around each node. Valid until the connectivity changes.
+// triangles rather than by a walk around each node. The stars lie in the order of the sweep
+// (Context::sweep): of(i) is the star of vertex sweep[i]. Valid until the connectivity changes.
 struct StarIndex {
   using Pair = std::array<VertexId, 2>;
-  std::vector<std::uint32_t> offset;  // per vertex, then the end
+  std::vector<std::uint32_t> offset;  // per place in the sweep, then the end
   std::vector<Pair> pairs;
   std::vector<std::uint32_t> cursor;  // scratch of build
 
-  void build(const Triangulation& mesh);
-  [[nodiscard]] std::span<const Pair> of(VertexId v) const {
-    return {pairs.data() + offset[v], pairs.data() + offset[v + 1]};
+  void build(const Triangulation& mesh, std::span<const std::uint32_t> place);
+  [[nodiscard]] std::span<const Pair> of(std::uint32_t i) const {
+    return {pairs.data() + offset[i], pairs.data() + offset[i + 1]};
   }
 };
 
@@ -98,6 +99,13 @@ struct Context {
   std::vector<std::uint8_t> boundary;
   std::vector<std::uint32_t> degree;  // incident edges
   std::vector<VertexId> removed;      // deleted nodes, whose ids are unused until compaction
+  // The order in which smoothing visits the nodes: the vertices along a Hilbert curve over
+  // their positions at the start, then the inserted nodes in id order; place[v] is where v
+  // comes. A node's neighbours are then visited shortly before and after it, while their
+  // coordinates are still in cache; in id order (the refinement's insertion order) nearly every
+  // neighbour's coordinates came from main memory.
+  std::vector<VertexId> sweep;
+  std::vector<std::uint32_t> place;
   // For slide_on_curves: per vertex the index of the segment starting and of the one ending
   // there, or an index >= segments.size() when there is none or more than one; and the curves,
   // evaluated on first use.
@@ -105,12 +113,12 @@ struct Context {
   std::vector<std::uint32_t> segment_to;
   std::vector<std::optional<Curve>> curves;
   Ring ring;  // scratch
-  // Built by a smoothing sweep and kept for the next one while only flip_counted changes the
-  // mesh: it lists the vertices of the flips in `star_changed`, whose stars the next sweep
-  // collects by a walk. The swaps between the two sweeps of a pass are a few hundred among
-  // a million triangles, where a rebuild would read them all. Clean-up's removals and
-  // insertions retriangulate stars wholesale: it sets stars_current to false, and the next
-  // sweep rebuilds.
+  // Built by a smoothing sweep and kept for the later ones: every change of the connectivity
+  // (flip_counted, the clean-up's removals and insertions) lists the vertices whose triangles
+  // changed in `star_changed`, whose stars the next sweeps collect by a walk. After the first
+  // pass the clean-up and the swaps touch a few percent of the stars, where a rebuild would
+  // read every triangle; a sweep rebuilds only when the walks would be the larger cost
+  // (kStarRebuildShare).
   StarIndex stars;
   bool stars_current = false;
   std::vector<std::uint8_t> star_changed;  // per vertex of the index
@@ -126,7 +134,10 @@ struct Context {
     const auto r = static_cast<std::size_t>(region);
     return region >= 0 && r < region_area_bound.size() ? region_area_bound[r] : global_area_bound;
   }
-  [[nodiscard]] double area_bound_of(TriangleId t) const { return area_bound(mesh.region(t)); }
+  // Without bounds by region the triangle's label is not read: one cache miss less per node.
+  [[nodiscard]] double area_bound_of(TriangleId t) const {
+    return region_area_bound.empty() ? global_area_bound : area_bound(mesh.region(t));
+  }
   // Registers a vertex added to the mesh (an interior node).
   void add_vertex_slot();
   // Records that the triangles around v changed (see stars).
