@@ -364,31 +364,43 @@ void number_part(const Mesh& mesh, const Graph& graph, std::span<const VertexId>
   starts[0] =
       pseudo_peripheral(lowest_id, graph, marks, visit, [&](VertexId v) { return part[v]; });
 
-  // A candidate keeps its numbering only when no earlier one is at least as good in both band
-  // and envelope: such an earlier one always wins against it, so the winner's numbering is at
-  // hand without running its passes again.
-  struct Tried {
-    MatrixProfile quality;
+  // Cuthill and McKee's scan from the pseudo-peripheral node, reversed, is the yardstick and
+  // the last candidate: it takes the neighbours by degree where the paper's passes take them by
+  // the previous numbering. The one chosen has the smallest worse ratio to its band and
+  // envelope, the first on a tie, so a pass of the paper wins whenever it is the better
+  // balance, and the numbering is never worse than Cuthill-McKee's in both at once. With the
+  // best of the paper's passes as the yardstick instead, an improved mesh around a flap kept a pass
+  // whose envelope was 5% above Cuthill-McKee's. Measured first, it lets every pass be judged as
+  // soon as it is measured: only the best numbering so far is kept, in one buffer.
+  PassNumbers numbers(size);
+  scan(
+      graph, marks, starts[0], [&](VertexId v) { return std::make_pair(graph.degree(v), part[v]); },
+      visit);
+  for (VertexId i = 0; i < size; ++i) numbers[visit[i]][0] = i;
+  const MatrixProfile yardstick = reversed_pass_quality(graph, numbers, 0, true);
+  auto worse_ratio = [&](const MatrixProfile& q) {
+    return std::max(static_cast<double>(q.bandwidth) /
+                        static_cast<double>(std::max<std::uint64_t>(yardstick.bandwidth, 1)),
+                    static_cast<double>(q.profile) /
+                        static_cast<double>(std::max<std::uint64_t>(yardstick.profile, 1)));
+  };
+  struct Chosen {
+    double ratio;
     VertexId start;
     bool forward;
-    std::size_t kept;  // index into `kept`, or kNotKept
+    bool yardstick;
   };
-  constexpr std::size_t kNotKept = ~std::size_t{0};
-  constexpr int kPasses = 4;
-  std::vector<Tried> tried;
-  std::vector<std::vector<VertexId>> kept;
-  PassNumbers numbers(size);
+  Chosen chosen{worse_ratio(yardstick), starts[0], true, true};
+  std::vector<VertexId> numbering(size);
+  for (VertexId v = 0; v < size; ++v) numbering[v] = numbers[v][0];
   auto add_candidate = [&](const MatrixProfile& quality, VertexId start, bool forward,
                            std::size_t column) {
-    const bool dominated = std::any_of(tried.begin(), tried.end(), [&](const Tried& t) {
-      return t.quality.bandwidth <= quality.bandwidth && t.quality.profile <= quality.profile;
-    });
-    tried.push_back({quality, start, forward, dominated ? kNotKept : kept.size()});
-    if (!dominated) {
-      std::vector<VertexId>& numbering = kept.emplace_back(size);
-      for (VertexId v = 0; v < size; ++v) numbering[v] = numbers[v][column];
-    }
+    const double ratio = worse_ratio(quality);
+    if (!(ratio < chosen.ratio || (chosen.yardstick && ratio == chosen.ratio))) return;
+    chosen = {ratio, start, forward, false};
+    for (VertexId v = 0; v < size; ++v) numbering[v] = numbers[v][column];
   };
+  constexpr int kPasses = 4;
   for (std::size_t s = 0; s < starts.size(); ++s) {
     if (std::find(starts.begin(), starts.begin() + static_cast<std::ptrdiff_t>(s), starts[s]) !=
         starts.begin() + static_cast<std::ptrdiff_t>(s)) {
@@ -411,45 +423,21 @@ void number_part(const Mesh& mesh, const Graph& graph, std::span<const VertexId>
     add_candidate(reversed_pass_quality(graph, numbers, from, kLastForward), previous_start,
                   kLastForward, from);
   }
-  // Cuthill and McKee's scan from the pseudo-peripheral node, reversed, is the last candidate
-  // and the yardstick: it takes the neighbours by degree where the paper's passes take them by
-  // the previous numbering. The one chosen has the smallest worse ratio to its band and
-  // envelope, the first on a tie, so a pass of the paper wins whenever it is the better
-  // balance, and the numbering is never worse than Cuthill-McKee's in both at once. With the
-  // best of the paper's passes as the yardstick instead, an improved mesh around a flap kept a pass
-  // whose envelope was 5% above Cuthill-McKee's.
-  scan(
-      graph, marks, starts[0], [&](VertexId v) { return std::make_pair(graph.degree(v), part[v]); },
-      visit);
-  for (VertexId i = 0; i < size; ++i) numbers[visit[i]][0] = i;
-  const MatrixProfile yardstick = reversed_pass_quality(graph, numbers, 0, true);
-  add_candidate(yardstick, starts[0], true, 0);
-  auto worse_ratio = [&](const MatrixProfile& q) {
-    return std::max(static_cast<double>(q.bandwidth) /
-                        static_cast<double>(std::max<std::uint64_t>(yardstick.bandwidth, 1)),
-                    static_cast<double>(q.profile) /
-                        static_cast<double>(std::max<std::uint64_t>(yardstick.profile, 1)));
-  };
-  const Tried* chosen = &tried.front();
-  for (const Tried& t : tried) {
-    if (worse_ratio(t.quality) < worse_ratio(chosen->quality)) chosen = &t;
-  }
   if (correct_for_distances) {
-    const Point& origin = mesh.points[part[chosen->start]];
+    const Point& origin = mesh.points[part[chosen.start]];
     std::vector<double> distance(size);
     for (VertexId i = 0; i < size; ++i) {
       distance[i] = squared_distance(mesh.points[part[i]], origin);
     }
     scan(
-        graph, marks, chosen->start,
+        graph, marks, chosen.start,
         [&](VertexId v) { return std::make_pair(distance[v], part[v]); }, visit);
     for (VertexId i = 0; i < size; ++i) new_id[part[visit[size - 1 - i]]] = first_id + i;
     return;
   }
   // Numbered against the pass: the node it visited last comes first.
-  const std::vector<VertexId>& numbering = kept[chosen->kept];
   for (VertexId v = 0; v < size; ++v) {
-    new_id[part[v]] = first_id + (chosen->forward ? size - 1 - numbering[v] : numbering[v]);
+    new_id[part[v]] = first_id + (chosen.forward ? size - 1 - numbering[v] : numbering[v]);
   }
 }
 

@@ -114,28 +114,33 @@ std::array<VertexId, 3> sorted_corners(const std::array<VertexId, 3>& t) {
   return s;
 }
 
-// The old triangle ids in their new order.
+// The old triangle ids in their new order. The sort keys are recomputed where they are
+// compared rather than stored: three comparisons of ids cost less than writing and reading back
+// twelve bytes per triangle.
 std::vector<TriangleId> triangle_order(const Mesh& mesh) {
   const std::size_t n = mesh.points.size();
   const auto count = static_cast<TriangleId>(mesh.triangles.size());
-  std::vector<std::array<VertexId, 3>> keys(count);
-  std::vector<std::size_t> bucket(n + 1, 0);
-  for (TriangleId t = 0; t < count; ++t) {
-    keys[t] = sorted_corners(mesh.triangles[t]);
-    ++bucket[keys[t][0] + 1];
-  }
+  auto lowest = [&](TriangleId t) {
+    const auto& c = mesh.triangles[t];
+    return std::min({c[0], c[1], c[2]});
+  };
+  std::vector<TriangleId> bucket(n + 1, 0);
+  for (TriangleId t = 0; t < count; ++t) ++bucket[lowest(t) + 1];
   for (std::size_t v = 0; v < n; ++v) bucket[v + 1] += bucket[v];
   std::vector<TriangleId> order(count);
   // The bucket starts serve as fill cursors: afterwards bucket[v] is where bucket v ends.
-  for (TriangleId t = 0; t < count; ++t) order[bucket[keys[t][0]]++] = t;
+  for (TriangleId t = 0; t < count; ++t) order[bucket[lowest(t)]++] = t;
   // Within a bucket by the other two corners; the strict comparison keeps equal keys in their
   // old order.
   std::size_t begin = 0;
   for (std::size_t v = 0; v < n; ++v) {
     for (std::size_t j = begin + 1; j < bucket[v]; ++j) {
       const TriangleId t = order[j];
+      const auto key = sorted_corners(mesh.triangles[t]);
       std::size_t p = j;
-      for (; p > begin && keys[t] < keys[order[p - 1]]; --p) order[p] = order[p - 1];
+      for (; p > begin && key < sorted_corners(mesh.triangles[order[p - 1]]); --p) {
+        order[p] = order[p - 1];
+      }
       order[p] = t;
     }
     begin = bucket[v];
@@ -145,12 +150,12 @@ std::vector<TriangleId> triangle_order(const Mesh& mesh) {
 
 void move_triangles(Mesh& mesh, const std::vector<TriangleId>& order) {
   const std::size_t count = order.size();
-  std::vector<TriangleId> new_index(count);
-  for (std::size_t i = 0; i < count; ++i) new_index[order[i]] = static_cast<TriangleId>(i);
   std::vector<std::array<VertexId, 3>> triangles(count);
   for (std::size_t i = 0; i < count; ++i) triangles[i] = mesh.triangles[order[i]];
   mesh.triangles.swap(triangles);
   if (!mesh.neighbors.empty()) {
+    std::vector<TriangleId> new_index(count);
+    for (std::size_t i = 0; i < count; ++i) new_index[order[i]] = static_cast<TriangleId>(i);
     std::vector<std::array<TriangleId, 3>> neighbors(count);
     for (std::size_t i = 0; i < count; ++i) {
       for (std::size_t k = 0; k < 3; ++k) {
