@@ -5,9 +5,11 @@
 #include <cmath>
 #include <limits>
 #include <span>
+#include <string>
 
 #include "delaunay/locate.hpp"
 #include "improve/improve_internal.hpp"
+#include "planemesh/error.hpp"
 
 namespace planemesh::improve {
 
@@ -283,6 +285,9 @@ class DenseSplitter {
     stack_.clear();
     flipped_to_.clear();
     for (std::size_t i = 0; i < fan_size; ++i) stack_.push_back(half_edge(created[i], 0));
+    // Every swap gives the new node one more neighbour, so there are fewer swaps than vertices;
+    // more means broken links, an error rather than an endless loop.
+    const std::size_t swap_bound = mesh_.vertex_count();
     while (!stack_.empty()) {
       const HalfEdge e = stack_.back();
       stack_.pop_back();
@@ -290,6 +295,13 @@ class DenseSplitter {
       if (g == kInvalid || mesh_.is_constrained(e)) continue;
       const TriangleId t = triangle_of(e);
       if (mesh_.in_circumcircle(t, mesh_.point(mesh_.apex(g))) != Sign::kPositive) continue;
+      if (flipped_to_.size() >= swap_bound) {
+        throw Error(ErrorCode::kInternal,
+                    "the swaps after inserting a node at (" + std::to_string(p.x) + ", " +
+                        std::to_string(p.y) +
+                        ") did not terminate: " + std::to_string(flipped_to_.size()) +
+                        " swaps in a mesh of " + std::to_string(swap_bound) + " vertices");
+      }
       const TriangleId u = triangle_of(g);
       replaced = std::min(replaced, min_angle_of(mesh_, u));
       replaced_area = std::max(replaced_area, area_of_triangle(mesh_, u));

@@ -6,23 +6,41 @@
 #include <limits>
 #include <numbers>
 #include <sstream>
+#include <string>
 
 #include "improve/improve_internal.hpp"
 #include "planemesh/delaunay.hpp"
+#include "planemesh/error.hpp"
 
 namespace planemesh {
 
 namespace improve {
 
+namespace {
+
+// A ring has at most as many triangles as the mesh: a walk that goes on longer circles without
+// returning to its start, which only broken twin links make.
+[[noreturn]] void ring_does_not_close(const Triangulation& mesh, VertexId v) {
+  const Point& p = mesh.point(v);
+  throw Error(ErrorCode::kInternal, "the triangles around vertex " + std::to_string(v) + " at (" +
+                                        std::to_string(p.x) + ", " + std::to_string(p.y) +
+                                        ") do not close into a ring: their neighbour links are "
+                                        "inconsistent");
+}
+
+}  // namespace
+
 void collect_ring(const Triangulation& mesh, VertexId v, Ring& ring) {
   ring.vertices.clear();
   ring.triangles.clear();
+  const std::size_t bound = mesh.live_triangle_count();
   const TriangleId start = mesh.vertex_triangle(v);
   // Counter-clockwise from the start: for an interior vertex this closes the ring at once. The
   // next triangle counter-clockwise lies across edge next(i), which runs from vertices[i + 1] to v.
   TriangleId t = start;
   for (;;) {
     const int i = mesh.index_of(t, v);
+    if (i < 0 || ring.triangles.size() >= bound) ring_does_not_close(mesh, v);
     ring.vertices.push_back(mesh.vertex(t, next_index(i)));
     ring.triangles.push_back(t);
     const HalfEdge across = mesh.twin(half_edge(t, next_index(i)));
@@ -38,13 +56,16 @@ void collect_ring(const Triangulation& mesh, VertexId v, Ring& ring) {
   ring.vertices.clear();
   ring.triangles.clear();
   t = start;
-  for (;;) {
-    const HalfEdge across = mesh.twin(half_edge(t, prev_index(mesh.index_of(t, v))));
+  for (std::size_t steps = 0;; ++steps) {
+    const int i = mesh.index_of(t, v);
+    if (i < 0 || steps >= bound) ring_does_not_close(mesh, v);
+    const HalfEdge across = mesh.twin(half_edge(t, prev_index(i)));
     if (across == kInvalid) break;
     t = triangle_of(across);
   }
   for (;;) {
     const int i = mesh.index_of(t, v);
+    if (i < 0 || ring.triangles.size() >= bound) ring_does_not_close(mesh, v);
     ring.vertices.push_back(mesh.vertex(t, next_index(i)));
     ring.triangles.push_back(t);
     const HalfEdge across = mesh.twin(half_edge(t, next_index(i)));
@@ -150,35 +171,28 @@ void check_options(const ImproveOptions& options) {
   }
 }
 
-void mark_boundary(Context& context) {
+// The boundary marks and the degrees in one sweep over the edges.
+void mark_boundary_and_count_degrees(Context& context) {
   const Triangulation& mesh = context.mesh;
   context.boundary.assign(mesh.vertex_count(), 0);
-  for (TriangleId t = 0; t < mesh.triangle_capacity(); ++t) {
-    if (!mesh.is_live(t)) continue;
-    for (int k = 0; k < 3; ++k) {
-      const HalfEdge h = half_edge(t, k);
-      if (mesh.twin(h) != kInvalid && !mesh.is_constrained(h)) continue;
-      context.boundary[mesh.origin(h)] = 1;
-      context.boundary[mesh.destination(h)] = 1;
-    }
-  }
-  for (VertexId v = 0; v < mesh.vertex_count(); ++v) {
-    if (mesh.vertex_flags(v) & kVertexBoundary) context.boundary[v] = 1;
-  }
-}
-
-void count_degrees(Context& context) {
-  const Triangulation& mesh = context.mesh;
   context.degree.assign(mesh.vertex_count(), 0);
   for (TriangleId t = 0; t < mesh.triangle_capacity(); ++t) {
     if (!mesh.is_live(t)) continue;
     for (int k = 0; k < 3; ++k) {
       const HalfEdge h = half_edge(t, k);
       const HalfEdge g = mesh.twin(h);
+      const bool border = g == kInvalid || mesh.is_constrained(h);
+      if (border) {
+        context.boundary[mesh.origin(h)] = 1;
+        context.boundary[mesh.destination(h)] = 1;
+      }
       if (g != kInvalid && g < h) continue;
       ++context.degree[mesh.origin(h)];
       ++context.degree[mesh.destination(h)];
     }
+  }
+  for (VertexId v = 0; v < mesh.vertex_count(); ++v) {
+    if (mesh.vertex_flags(v) & kVertexBoundary) context.boundary[v] = 1;
   }
 }
 
@@ -340,8 +354,7 @@ ImproveStats improve_mesh(BoundaryTriangulation& boundary, const Domain& domain,
   check_options(options);
   const auto start = Clock::now();
   Context context{boundary.mesh, boundary.segments, domain, options};
-  mark_boundary(context);
-  count_degrees(context);
+  mark_boundary_and_count_degrees(context);
   order_sweep(context);
   index_segments(context);
 

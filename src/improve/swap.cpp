@@ -1,8 +1,11 @@
 // Edge swapping: by the inner-angle criterion (paper §6.2, Fig. 23-24) and to balance node
 // degrees (§6.3.2, Fig. 30-31). Constrained edges are never swapped.
 #include <cassert>
+#include <cstdint>
+#include <string>
 
 #include "improve/improve_internal.hpp"
+#include "planemesh/error.hpp"
 
 namespace planemesh::improve {
 
@@ -12,7 +15,11 @@ std::size_t swap_edges(Context& context) {
   std::size_t swaps = 0;
   // Lawson's algorithm: a swap can make the four edges around its quadrilateral fail, so they
   // are queued and settled before the sweep goes on. Every swap lowers the lifted
-  // triangulation, so the loop terminates.
+  // triangulation, so an edge swapped away never comes back: a sweep makes fewer swaps than
+  // there are pairs of vertices, and the stack holds four edges per swap at most. Past that
+  // bound the mesh is broken, which is an error rather than an endless loop.
+  const auto vertices = static_cast<std::uint64_t>(mesh.vertex_count());
+  const std::uint64_t swap_bound = vertices * vertices / 2 + 1;
   auto settle = [&](HalfEdge h) {
     const HalfEdge g = mesh.twin(h);
     if (g == kInvalid || mesh.is_constrained(h)) return;
@@ -26,6 +33,13 @@ std::size_t swap_edges(Context& context) {
     const TriangleId u = triangle_of(g);
     const int k = local_of(h);
     const int ku = local_of(g);
+    if (swaps >= swap_bound) {
+      throw Error(ErrorCode::kInternal,
+                  "inner-angle swaps did not terminate: " + std::to_string(swaps) +
+                      " swaps in one sweep over a mesh of " + std::to_string(vertices) +
+                      " vertices, at the edge " + std::to_string(mesh.origin(h)) + "-" +
+                      std::to_string(mesh.destination(h)));
+    }
     flip_counted(context, h);
     ++swaps;
     // After the flip t = (a, b, d) keeps a at k and u = (d, c, a) keeps d at ku; the outer

@@ -8,10 +8,13 @@
 #include <limits>
 #include <map>
 #include <set>
+#include <string>
 
 #include "delaunay/locate.hpp"
 #include "delaunay/point_inserter.hpp"
+#include "improve/improve_internal.hpp"
 #include "planemesh/discretize.hpp"
+#include "planemesh/error.hpp"
 #include "planemesh/improve.hpp"
 #include "planemesh/quality.hpp"
 #include "planemesh/refine.hpp"
@@ -681,6 +684,35 @@ TEST(Improve, OptionsOutOfRangeAreRejected) {
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), ErrorCode::kInvalidInput) << e.what();
   }
+}
+
+// Broken neighbour links can send the walk around a vertex into a circle that misses its start:
+// the walk stops at the mesh's triangle count with an error naming the vertex instead of growing
+// the ring without end.
+TEST(Improve, ARingThatNeverClosesIsAnError) {
+  Triangulation mesh;
+  const VertexId v = mesh.add_vertex({0, 0});
+  const VertexId a = mesh.add_vertex({1, 0});
+  const VertexId b = mesh.add_vertex({0, 1});
+  const VertexId c = mesh.add_vertex({-1, 0});
+  const VertexId d = mesh.add_vertex({0, -1});
+  const TriangleId t0 = mesh.add_triangle(v, a, b);
+  const TriangleId t1 = mesh.add_triangle(v, b, c);
+  const TriangleId t2 = mesh.add_triangle(v, c, d);
+  // The walk leaves each triangle across its edge 1: t0 -> t1 -> t2 -> t1 -> ...
+  mesh.link(half_edge(t0, 1), half_edge(t1, 0));
+  mesh.link(half_edge(t1, 1), half_edge(t2, 0));
+  mesh.link(half_edge(t2, 1), half_edge(t1, 2));
+  mesh.set_vertex_triangle(v, t0);
+  improve::Ring ring;
+  try {
+    improve::collect_ring(mesh, v, ring);
+    FAIL() << "a ring of " << ring.size() << " vertices was collected";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::kInternal);
+    EXPECT_NE(std::string(e.what()).find("vertex 0 at (0"), std::string::npos) << e.what();
+  }
+  EXPECT_LE(ring.triangles.size(), mesh.live_triangle_count());
 }
 
 }  // namespace
