@@ -80,8 +80,10 @@ void collect_ring(const Triangulation& mesh, VertexId v, Ring& ring) {
 void Context::add_vertex_slot() {
   boundary.push_back(0);
   degree.push_back(0);
-  segment_from.push_back(kInvalid);
-  segment_to.push_back(kInvalid);
+  if (options.slide_on_curves) {
+    segment_from.push_back(kInvalid);
+    segment_to.push_back(kInvalid);
+  }
   const auto v = static_cast<VertexId>(mesh.vertex_count() - 1);
   place.push_back(static_cast<std::uint32_t>(sweep.size()));
   sweep.push_back(v);
@@ -203,6 +205,7 @@ void order_sweep(Context& context) {
 }
 
 void index_segments(Context& context) {
+  if (!context.options.slide_on_curves) return;
   // A second segment at the same end makes the node a junction, which never slides.
   constexpr std::uint32_t kJunction = kInvalid - 1;
   const std::size_t n = context.mesh.vertex_count();
@@ -211,7 +214,7 @@ void index_segments(Context& context) {
   const std::size_t edges = context.domain.edges.size();
   for (std::uint32_t i = 0; i < context.segments.size(); ++i) {
     const ConstraintSegment& s = context.segments[i];
-    if (context.options.slide_on_curves && s.edge >= edges) {
+    if (s.edge >= edges) {
       std::ostringstream text;
       text << "segment " << s.a << "-" << s.b << " lies on edge " << s.edge
            << ", but the domain has " << edges << " edges: it cannot slide on its curve";

@@ -108,7 +108,7 @@ struct Context {
   std::vector<std::uint32_t> place;
   // For slide_on_curves: per vertex the index of the segment starting and of the one ending
   // there, or an index >= segments.size() when there is none or more than one; and the curves,
-  // evaluated on first use.
+  // evaluated on first use. Empty without sliding.
   std::vector<std::uint32_t> segment_from;
   std::vector<std::uint32_t> segment_to;
   std::vector<std::optional<Curve>> curves;
