@@ -92,8 +92,8 @@ median() {  # NUMBERS...
 # 2-D meshing; all wall seconds, the one figure all three print.
 stage_seconds() {  # TOOL LOG
   case "$1" in
-    planemesh) awk '$1 == "refinement" { print $2 }' "$2" ;;
-    planemesh_improved) awk '$1 == "improvement" { print $2 }' "$2" ;;
+    planemesh) awk '$1 == "refinement" && $3 == "s" { print $2 }' "$2" ;;
+    planemesh_improved) awk '$1 == "improvement" && $3 == "s" { print $2 }' "$2" ;;
     cgal) sed -n 's/.*refinement [0-9.]* s CPU \([0-9.]*\) s wall.*/\1/p' "$2" ;;
     gmsh*) sed -n 's/.*Done meshing 2D (Wall \([0-9.e-]*\)s.*/\1/p' "$2" ;;
   esac
@@ -101,8 +101,10 @@ stage_seconds() {  # TOOL LOG
 
 results=$out/results.txt
 stages=$out/stages.txt
+improved_stages=$out/improved_stages.txt
 : >"$results"
 : >"$stages"
+: >"$improved_stages"
 # Runs the commands of the named tools in turn, RUNS times, and appends to the results one line
 # per tool: tool angle cpu stage-wall peak-KiB, then mesh_quality's pairs of its last mesh.
 compare() {  # ANGLE NAME...  (commands in the arrays cmd_NAME, meshes in mesh_NAME)
@@ -117,6 +119,14 @@ compare() {  # ANGLE NAME...  (commands in the arrays cmd_NAME, meshes in mesh_N
       cpu[$name]+=" $c"
       peak[$name]+=" $m"
       wall[$name]+=" $(stage_seconds "$name" "$out/$name-$angle.log")"
+      if [[ $name == planemesh_improved ]]; then
+        awk -v run="$r" '
+          / \(cpu [0-9.]+ s/ {
+            for (i = 1; i <= NF; ++i) if ($i == "(cpu") cpu[$1] = $(i + 1)
+          }
+          END { print run, cpu["refinement"], cpu["improvement"], cpu["renumbering"] }
+        ' "$out/$name-$angle.log" >>"$improved_stages"
+      fi
       if [[ $name == planemesh ]]; then
         sed -n -e 's/^  \(.*[^ ]\) \+\([0-9.]\+\) s .*/\1|\2/p' \
           -e 's/^[0-9]* vertices, [0-9]* triangles in \([0-9.]*\) s$/total|\1/p' \
@@ -183,13 +193,19 @@ awk -v runs="$runs" -v area="$area" -v gmsh_size="$gmsh_size" '
     row[++rows] = $0
     next
   }
-  FILENAME ~ /stages.txt$/ {
+  FILENAME ~ /\/stages.txt$/ {
     split($0, f, "|")  # angle, run, stage, seconds
     if (!((f[1], f[3]) in seen)) { seen[f[1], f[3]] = 1; order[f[1], ++count[f[1]]] = f[3] }
     times[f[1], f[3]] = times[f[1], f[3]] " " f[4]
     next
   }
   FILENAME ~ /scaling.txt$/ { scale[++scales] = $0 }
+  FILENAME ~ /improved_stages.txt$/ {
+    refinement = refinement " " $2; improvement = improvement " " $3
+    renumbering = renumbering " " $4
+    improvement_ratio = improvement_ratio " " $3 / $2; renumbering_ratio = renumbering_ratio " " $4 / $2
+    next
+  }
   function median(list,   n, v, i, j, t) {
     n = split(list, v, " ")
     for (i = 1; i <= n; ++i) {
@@ -241,6 +257,16 @@ awk -v runs="$runs" -v area="$area" -v gmsh_size="$gmsh_size" '
     }
     print "The stages by the steady clock of planemesh mesh, medians; total: its whole run."
     print ""
+    print ""
+    printf "%-34s %8s %8s\n", "planemesh improved (CPU s)", "median", "/ refine"
+    printf "%-34s %8.3f\n", "refinement", median(refinement)
+    printf "%-34s %8.3f %8.2f\n", "improvement (3 passes)", median(improvement),
+           median(improvement_ratio)
+    printf "%-34s %8.3f %8.2f\n", "renumbering (bfs)", median(renumbering),
+           median(renumbering_ratio)
+    print "Processor seconds of each stage in the improved runs; the ratios are medians of the"
+    print "   ratio of each run to its own refinement."
+    print ""
     printf "%-12s %10s %9s %8s %8s %9s\n", "planemesh 30", "triangles", "CPU s", "mesh s",
            "us/tri", "min angle"
     for (i = 1; i <= scales; ++i) {
@@ -249,4 +275,4 @@ awk -v runs="$runs" -v area="$area" -v gmsh_size="$gmsh_size" '
              1e6 * $3 / value("triangles"), value("min_angle")
     }
   }
-' "$results" "$stages" "$scaling"
+' "$results" "$stages" "$improved_stages" "$scaling"
