@@ -5,9 +5,11 @@
 #include <cmath>
 #include <limits>
 #include <span>
+#include <string>
 
 #include "delaunay/locate.hpp"
 #include "improve/improve_internal.hpp"
+#include "planemesh/error.hpp"
 
 namespace planemesh::improve {
 
@@ -134,6 +136,7 @@ bool remove_node(Context& context, VertexId v, const Ring& ring) {
     return false;
   }
   // v was in these triangles only, so removing them leaves it in no triangle.
+  for (const VertexId u : w) context.star_changes(u);
   std::array<TriangleId, 2> created{};
   retriangulate(mesh, ring.triangles, std::span<const Corners>(fill.data(), fill_size), created);
   if (ring.size() == 3) {
@@ -270,6 +273,9 @@ class DenseSplitter {
       gaining = {mesh_.apex(split), mesh_.apex(split_twin), kInvalid};
       gaining_count = 2;
     }
+    for (std::size_t i = 0; i < seed_count; ++i) {
+      for (const VertexId u : original[i]) context_.star_changes(u);
+    }
     std::array<TriangleId, 4> created{};
     retriangulate(mesh_, std::span<const TriangleId>(seeds.data(), seed_count),
                   std::span<const Corners>(fan.data(), fan_size), created);
@@ -279,6 +285,9 @@ class DenseSplitter {
     stack_.clear();
     flipped_to_.clear();
     for (std::size_t i = 0; i < fan_size; ++i) stack_.push_back(half_edge(created[i], 0));
+    // Every swap gives the new node one more neighbour, so there are fewer swaps than vertices;
+    // more means broken links, an error rather than an endless loop.
+    const std::size_t swap_bound = mesh_.vertex_count();
     while (!stack_.empty()) {
       const HalfEdge e = stack_.back();
       stack_.pop_back();
@@ -286,6 +295,13 @@ class DenseSplitter {
       if (g == kInvalid || mesh_.is_constrained(e)) continue;
       const TriangleId t = triangle_of(e);
       if (mesh_.in_circumcircle(t, mesh_.point(mesh_.apex(g))) != Sign::kPositive) continue;
+      if (flipped_to_.size() >= swap_bound) {
+        throw Error(ErrorCode::kInternal,
+                    "the swaps after inserting a node at (" + std::to_string(p.x) + ", " +
+                        std::to_string(p.y) +
+                        ") did not terminate: " + std::to_string(flipped_to_.size()) +
+                        " swaps in a mesh of " + std::to_string(swap_bound) + " vertices");
+      }
       const TriangleId u = triangle_of(g);
       replaced = std::min(replaced, min_angle_of(mesh_, u));
       replaced_area = std::max(replaced_area, area_of_triangle(mesh_, u));
@@ -332,7 +348,6 @@ class DenseSplitter {
 }  // namespace
 
 std::size_t remove_sparse_nodes(Context& context) {
-  context.stars_current = false;
   // The candidates are fixed first: a deletion lowers its neighbours' degrees, and letting that
   // cascade within one sweep would thin out whole areas.
   std::vector<VertexId> sparse;
@@ -350,7 +365,6 @@ std::size_t remove_sparse_nodes(Context& context) {
 }
 
 std::size_t split_dense_nodes(Context& context) {
-  context.stars_current = false;
   DenseSplitter splitter(context);
   std::size_t inserted = 0;
   // Nodes inserted by this sweep are not visited by it.
