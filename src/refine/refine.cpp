@@ -136,6 +136,7 @@ class Refiner {
     if (guaranteed_ && options.min_angle_degrees == 0.0 && placement_ == Placement::kOffcentre)
       placement_ = Placement::kCircumcentre;
     const double angle = options.min_angle_degrees * std::numbers::pi / 180.0;
+    small_input_angle_ = angle;
     // The smallest angle of a triangle is asin(shortest edge / (2 R)).
     min_ratio_ = 2.0 * std::sin(angle);
     shell_base_ratio2_ = std::pow(2.0 * std::sin(0.5 * angle), 2);
@@ -195,6 +196,103 @@ class Refiner {
       const ConstraintSegment& s = boundary_.segments[i];
       segment_of_[edge_key(s.a, s.b)] = static_cast<std::uint32_t>(i);
     }
+    edge_of_node_.assign(mesh_.vertex_count(), kInvalid);
+    for (const ConstraintSegment& s : boundary_.segments) {
+      for (const VertexId v : {s.a, s.b}) {
+        if (!(mesh_.vertex_flags(v) & kVertexFixed)) edge_of_node_[v] = s.edge;
+      }
+    }
+    find_small_input_angles();
+  }
+
+  // Pairs of domain edges that meet at a vertex at an angle below the bound, measured between
+  // their first segments. Nodes on one of them do not encroach segments of the other: in a thin
+  // wedge each side's nodes lie in the other side's diametral circles until the segments are as
+  // short as the wedge is wide, a cascade of splits without end at a tiny angle; the triangles
+  // across such a wedge cannot be mended and are left alone.
+  void find_small_input_angles() {
+    if (small_input_angle_ <= 0.0) return;
+    std::unordered_map<VertexId, std::vector<std::pair<double, EdgeId>>> around;
+    for (const ConstraintSegment& s : boundary_.segments) {
+      for (const auto& [apex, other] : {std::pair{s.a, s.b}, {s.b, s.a}}) {
+        if (!(mesh_.vertex_flags(apex) & kVertexFixed)) continue;
+        const Point& p = mesh_.point(apex);
+        const Point& q = mesh_.point(other);
+        around[apex].emplace_back(std::atan2(q.y - p.y, q.x - p.x), s.edge);
+      }
+    }
+    for (auto& [apex, directions] : around) {
+      if (directions.size() < 2) continue;
+      std::sort(directions.begin(), directions.end());
+      for (std::size_t i = 0; i < directions.size(); ++i) {
+        const auto& [from, e] = directions[i];
+        const bool last = i + 1 == directions.size();
+        const auto& [to, f] = directions[last ? 0 : i + 1];
+        const double angle = last ? to + 2.0 * std::numbers::pi - from : to - from;
+        if (e != f && angle < small_input_angle_) {
+          small_pairs_.insert(edge_key(e, f));
+          const Point& p = mesh_.point(apex);
+          extend_wedge(p, e, f, to);
+          extend_wedge(p, f, e, from);
+        }
+      }
+    }
+  }
+
+  // The wedge of a small angle at `apex` between edges `side` and `other` (whose direction from
+  // the apex is `other_direction`) goes on past the far end of `side` while one straight edge
+  // continues it and stays inside the angle as seen from the apex: the sliver that a convex
+  // hull edge makes with a nearly collinear chain of the domain is such a wedge.
+  void extend_wedge(const Point& apex, EdgeId side, EdgeId other, double other_direction) {
+    if (incident_edges_.empty()) {
+      incident_edges_.resize(domain_.vertices.size());
+      for (EdgeId e = 0; e < domain_.edges.size(); ++e) {
+        incident_edges_[domain_.edges[e].first].push_back(e);
+        incident_edges_[domain_.edges[e].second].push_back(e);
+      }
+    }
+    const auto far_end = [this, &apex](EdgeId e) {
+      const DomainEdge& edge = domain_.edges[e];
+      return domain_.vertices[edge.first].position == apex ? edge.second : edge.first;
+    };
+    EdgeId current = side;
+    VertexId end = far_end(side);
+    for (std::size_t steps = 0; steps < domain_.edges.size(); ++steps) {
+      const std::vector<EdgeId>& at_end = incident_edges_[end];
+      if (at_end.size() != 2) return;
+      const EdgeId next = at_end[0] == current ? at_end[1] : at_end[0];
+      const DomainEdge& edge = domain_.edges[next];
+      if (next == other || !curves_[next].is_straight()) return;
+      const VertexId beyond = edge.first == end ? edge.second : edge.first;
+      const Point& q = domain_.vertices[beyond].position;
+      const double turn = std::remainder(std::atan2(q.y - apex.y, q.x - apex.x) - other_direction,
+                                         2.0 * std::numbers::pi);
+      if (!(std::abs(turn) < small_input_angle_)) return;
+      if (!small_pairs_.insert(edge_key(next, other)).second) return;
+      current = next;
+      end = beyond;
+    }
+  }
+
+  // Whether nodes u and w lie on two domain edges that meet at a small input angle.
+  [[nodiscard]] bool across_small_input_angle(VertexId u, VertexId w) const {
+    if (small_pairs_.empty() || u >= edge_of_node_.size() || w >= edge_of_node_.size())
+      return false;
+    const EdgeId e = edge_of_node_[u];
+    const EdgeId f = edge_of_node_[w];
+    return e != kInvalid && f != kInvalid && small_pairs_.contains(edge_key(e, f));
+  }
+
+  // Ruppert's test, a node p in the diametral circle of segment a-b, save a node on an edge that
+  // meets the segment's edge at a small input angle.
+  [[nodiscard]] bool encroaches(VertexId p, VertexId a, VertexId b) const {
+    if (dot_sign(mesh_.point(a), mesh_.point(p), mesh_.point(b)) != Sign::kNegative) return false;
+    if (small_pairs_.empty() || p >= edge_of_node_.size() || edge_of_node_[p] == kInvalid)
+      return true;
+    const auto it = segment_of_.find(edge_key(a, b));
+    if (it == segment_of_.end()) return true;
+    const EdgeId e = boundary_.segments[it->second].edge;
+    return !small_pairs_.contains(edge_key(e, edge_of_node_[p]));
   }
 
   // §5.2.1: with length weights a boundary node weighs the mean length of its boundary edges;
@@ -367,6 +465,7 @@ class Refiner {
       return true;
     const VertexId u = mesh_.vertex(t, next_index(k));
     const VertexId w = mesh_.vertex(t, prev_index(k));
+    if (across_small_input_angle(u, w)) return true;
     if (u >= shells_.size() || w >= shells_.size()) return false;
     if (shells_[u].apex == kInvalid || shells_[u].apex != shells_[w].apex ||
         shells_[u].exponent != shells_[w].exponent)
@@ -533,8 +632,7 @@ class Refiner {
         // §5.3.3: a cancelled triangle is tried again once a neighbour changes.
         if (u != kInvalid && u < cancelled_.size() && cancelled_[u]) update(u);
         if (ruppert() && mesh_.is_constrained(h) && filled(t) &&
-            dot_sign(mesh_.point(mesh_.origin(h)), mesh_.point(mesh_.vertex(t, k)),
-                     mesh_.point(mesh_.destination(h))) == Sign::kNegative) {
+            encroaches(mesh_.vertex(t, k), mesh_.origin(h), mesh_.destination(h))) {
           queue_.emplace_back(mesh_.origin(h), mesh_.destination(h));
         }
       }
@@ -547,9 +645,7 @@ class Refiner {
     if (h == kInvalid) return false;
     for (const HalfEdge side : {h, mesh_.twin(h)}) {
       if (side == kInvalid || !filled(triangle_of(side))) continue;
-      if (dot_sign(mesh_.point(a), mesh_.point(mesh_.apex(side)), mesh_.point(b)) ==
-          Sign::kNegative)
-        return true;
+      if (encroaches(mesh_.apex(side), a, b)) return true;
     }
     return false;
   }
@@ -699,6 +795,8 @@ class Refiner {
   VertexId insert_on_segment(const ConstraintSegment& s, const Point& p, const Location& where) {
     const double weight = 0.5 * (mesh_.weight(s.a) + mesh_.weight(s.b));
     const VertexId v = mesh_.add_vertex(p, weight, kVertexBoundary);
+    if (v >= edge_of_node_.size()) edge_of_node_.resize(v + v / 2 + 64, kInvalid);
+    edge_of_node_[v] = s.edge;
     const InsertOutcome outcome = inserter_.insert(v, where);
     if (!outcome.inserted || outcome.split_a != kInvalid) {
       std::ostringstream text;
@@ -814,6 +912,10 @@ class Refiner {
   std::vector<std::pair<VertexId, VertexId>> queue_;
   std::vector<std::pair<VertexId, VertexId>> pending_;
   std::vector<ShellTag> shells_;
+  double small_input_angle_ = 0.0;    // radians: the bound
+  std::vector<EdgeId> edge_of_node_;  // the domain edge a segment node lies on, or kInvalid
+  std::unordered_set<std::uint64_t> small_pairs_;    // edge_key of edge pairs at small angles
+  std::vector<std::vector<EdgeId>> incident_edges_;  // per domain vertex, once a wedge needs it
 
   std::vector<TriangleId> changed_;
   std::vector<TriangleId> removed_;
