@@ -33,15 +33,15 @@ std::vector<CorpusCase> corpus_cases() {
   }
   std::sort(files.begin(), files.end());
   for (const auto& f : files) {
-    // Open linework, which its source says to mesh inside its convex hull (Triangle's -c). Its
-    // refinement at 30 degrees does not end (see docs/robustness.md): the node cap must stop it
-    // with an error.
+    // Open linework, which its source says to mesh inside its convex hull (Triangle's -c). A
+    // hull edge runs within 1e-4 of a chain of it for 633 units; the node cap would stop a
+    // refinement that resolved that sliver.
     const std::string hull = f == "cgal_img5" ? " --convex-hull" : "";
     cases.push_back({f, "split", "--refine none --recovery split" + hull, hull});
     cases.push_back({f, "swap", "--refine none --recovery swap" + hull, hull});
     cases.push_back({f, "angle30",
                      "--min-angle 30" + hull + (hull.empty() ? "" : " --max-nodes 200000"),
-                     "--min-angle 30"});
+                     "--min-angle 30" + hull});
   }
   // One lc of the script per boundary edge, as Gmsh would place them.
   for (const std::string f : {"gmsh_machine"}) {
@@ -80,19 +80,37 @@ TEST_P(Corpus, MeshPassesTheIndependentChecker) {
   const auto out = dir / "mesh.ele";
   const auto input = *shared / "corpus" / (c.file + (c.geo ? ".geo" : ".poly"));
   const auto poly = c.geo ? dir / "mesh.poly" : input;
-  const auto run = testing::run_command(testing::cli_path().string() + " mesh --quiet " +
-                                        input.string() + " " + c.options + " -o " + out.string() +
-                                        (c.geo ? " -o " + poly.string() : std::string()));
+  // The sliver of cgal_img5's hull is checked against the count that the warnings give.
+  const bool sliver = c.file == "cgal_img5" && c.name == "angle30";
+  const auto run = testing::run_command(
+      testing::cli_path().string() + " mesh " + (sliver ? "" : "--quiet ") + input.string() + " " +
+      c.options + " -o " + out.string() + (c.geo ? " -o " + poly.string() : std::string()));
   if (c.file == "issm_greenland") {
     // The outline crosses itself between its 1-based segments 705 and 707.
     EXPECT_EQ(run.status, 1) << run.err;
     EXPECT_NE(run.err.find("edge-crossing"), std::string::npos) << run.err;
     EXPECT_NE(run.err.find("edge 704"), std::string::npos) << run.err;
     EXPECT_FALSE(std::filesystem::exists(out));
-  } else if (c.file == "cgal_img5" && c.name == "angle30") {
-    EXPECT_EQ(run.status, 5) << run.err;
-    EXPECT_NE(run.err.find("200000"), std::string::npos) << run.err;
-    EXPECT_FALSE(std::filesystem::exists(out));
+  } else if (sliver) {
+    // The checker exempts triangles at a small angle's apex or across its two edges; the sliver
+    // between the hull edge and the chain beyond those edges is exempt for the refinement only.
+    // Every other rule holds, and every triangle below 30 degrees is one the warning counts.
+    ASSERT_EQ(run.status, 0) << run.err;
+    const auto check = testing::run_command(
+        "python3 " + (*shared / "tools" / "meshcheck.py").string() + " --check-regions " +
+        c.checks + " --poly " + poly.string() + " " + out.string());
+    const std::string& report = check.out;
+    const auto fail = report.find("[FAIL]");
+    ASSERT_NE(fail, std::string::npos) << report;
+    EXPECT_EQ(report.compare(fail, 20, "[FAIL] e1_min_angle:"), 0) << report;
+    EXPECT_EQ(report.find("[FAIL]", fail + 1), std::string::npos) << report;
+    const auto below = report.find("below_bound=");
+    ASSERT_NE(below, std::string::npos) << report;
+    const std::string count = report.substr(below + 12, report.find(',', below) - below - 12);
+    EXPECT_NE(run.err.find("warning: " + count + " triangles keep an angle below the bound"),
+              std::string::npos)
+        << count << "\n"
+        << run.err;
   } else {
     ASSERT_EQ(run.status, 0) << run.err;
     const auto check = testing::run_command(
