@@ -82,10 +82,32 @@ struct Region {
   friend bool operator==(const Region&, const Region&) = default;
 };
 
+// Where a reader found each item: the 1-based line of the input file, 0 when unknown (items a
+// program made, edges added by a repair or the convex hull, files without lines). Validation
+// names these places in its messages ("box.poly:17: ..."). Empty vectors: nothing known.
+struct SourcePositions {
+  std::string file;  // as the reader was given it
+  std::vector<std::size_t> vertex_lines;
+  std::vector<std::size_t> edge_lines;
+  std::vector<std::size_t> region_lines;
+
+  [[nodiscard]] std::size_t vertex_line(VertexId v) const { return at(vertex_lines, v); }
+  [[nodiscard]] std::size_t edge_line(EdgeId e) const { return at(edge_lines, e); }
+  [[nodiscard]] std::size_t region_line(std::size_t r) const { return at(region_lines, r); }
+
+  friend bool operator==(const SourcePositions&, const SourcePositions&) = default;
+
+ private:
+  static std::size_t at(const std::vector<std::size_t>& lines, std::size_t i) {
+    return i < lines.size() ? lines[i] : 0;
+  }
+};
+
 struct Domain {
   std::vector<DomainVertex> vertices;
   std::vector<DomainEdge> edges;
   std::vector<Region> regions;
+  SourcePositions source;
 
   VertexId add_vertex(Point position, double weight = 1.0, std::string name = {});
   EdgeId add_edge(VertexId first, VertexId second, EdgeShape shape = StraightShape{},

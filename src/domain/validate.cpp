@@ -181,6 +181,34 @@ double resolution_of(const Domain& domain,
                    std::numeric_limits<double>::min()});
 }
 
+// "box.poly:17: " before the message, from its first item whose line is known, and the lines
+// of all its items after it (of its edges, or of its vertices when it names no edge), so that
+// the user finds every item in the file.
+void name_source_lines(const SourcePositions& source, Violation& violation) {
+  std::vector<std::size_t> lines;
+  const auto add = [&lines](std::size_t line) {
+    if (line != 0 && std::find(lines.begin(), lines.end(), line) == lines.end())
+      lines.push_back(line);
+  };
+  for (const EdgeId e : violation.edges) add(source.edge_line(e));
+  // The vertices of an edge are found through the edge.
+  if (lines.empty()) {
+    for (const VertexId v : violation.vertices) add(source.vertex_line(v));
+  }
+  for (const std::size_t r : violation.regions) add(source.region_line(r));
+  if (lines.empty()) return;
+  std::string place = source.file.empty() ? "line " + std::to_string(lines.front())
+                                          : source.file + ":" + std::to_string(lines.front());
+  std::string message = place + ": " + violation.message;
+  if (lines.size() > 1) {
+    message += " (lines";
+    for (std::size_t i = 0; i < lines.size(); ++i)
+      message += (i == 0 ? " " : ", ") + std::to_string(lines[i]);
+    message += ")";
+  }
+  violation.message = std::move(message);
+}
+
 bool blocks_faces(const Violation& v) {
   return v.severity == Severity::kError && v.kind != ViolationKind::kInvalidRegion;
 }
@@ -207,6 +235,7 @@ DomainReport validate(const Domain& domain) {
     report.subdivision = std::move(subdivision);
   }
   check_regions(domain, out);
+  for (Violation& violation : out) name_source_lines(domain.source, violation);
   std::stable_sort(out.begin(), out.end(), [](const Violation& a, const Violation& b) {
     if (a.severity != b.severity) return a.severity == Severity::kError;
     return a.kind < b.kind;

@@ -99,6 +99,27 @@ class ValueLocator {
     return pos_;
   }
 
+  // The 1-based line of each element of the array at top-level `key`; empty when there is none.
+  std::vector<std::size_t> element_lines(std::string_view key) {
+    std::vector<std::size_t> lines;
+    value_at(key);
+    if (!at('[')) return lines;
+    std::size_t line = 1;
+    std::size_t counted = 0;  // text before this offset has its line breaks in `line`
+    ++pos_;
+    skip_space();
+    while (pos_ < text_.size() && !at(']')) {
+      line += static_cast<std::size_t>(
+          std::count(text_.begin() + static_cast<std::ptrdiff_t>(counted),
+                     text_.begin() + static_cast<std::ptrdiff_t>(pos_), '\n'));
+      counted = pos_;
+      lines.push_back(line);
+      skip_value();
+      skip_separator();
+    }
+    return lines;
+  }
+
   // The offset of the first number written as `literal` outside strings.
   std::size_t number_at(std::string_view literal) {
     for (pos_ = 0; pos_ < text_.size();) {
@@ -700,7 +721,12 @@ Domain parse_domain_json(std::string_view text, std::string_view source_name) {
   } catch (const Json::exception& e) {
     throw Error(ErrorCode::kParse, std::string(source_name) + ": " + explanation(e.what()));
   }
-  return Reader(text, source_name).read(root);
+  Domain domain = Reader(text, source_name).read(root);
+  domain.source.file = std::string(source_name);
+  domain.source.vertex_lines = ValueLocator(text).element_lines("vertices");
+  domain.source.edge_lines = ValueLocator(text).element_lines("edges");
+  domain.source.region_lines = ValueLocator(text).element_lines("regions");
+  return domain;
 }
 
 Domain read_domain_json(const std::filesystem::path& path) {

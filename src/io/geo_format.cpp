@@ -107,6 +107,7 @@ class DomainBuilder {
     }
     add_edges();
     add_regions();
+    note_source_lines();
     return std::move(result_);
   }
 
@@ -138,6 +139,23 @@ class DomainBuilder {
   EdgeShape ellipse_shape(int tag, const GeoCurve& curve) const;
   void orient(int surface, int loop, bool outer);
   void add_edges();
+
+  // Each vertex, edge and region at the line of the statement that made its point, curve or
+  // surface.
+  void note_source_lines() {
+    SourcePositions& source = result_.domain.source;
+    source.file = std::string(source_);
+    const auto line_of = [](const auto& entities, int tag) -> std::size_t {
+      const auto it = entities.find(tag);
+      return it == entities.end() ? 0 : it->second.at.line;
+    };
+    for (const int tag : result_.vertex_tags)
+      source.vertex_lines.push_back(line_of(model_.points, tag));
+    for (const int tag : result_.edge_tags)
+      source.edge_lines.push_back(line_of(model_.curves, tag));
+    for (const int tag : result_.region_surface_tags)
+      source.region_lines.push_back(line_of(model_.surfaces, tag));
+  }
   void add_regions();
 
   const GeoModel& model_;

@@ -52,11 +52,18 @@ PolyDomain domain_from_poly(const PolyFile& poly) {
     if (line.has_max_area) region.max_area = line.max_area;
     domain.regions.push_back(region);
   }
+  domain.source.vertex_lines = poly.lines.vertices;
+  domain.source.edge_lines = poly.lines.segments;
+  domain.source.region_lines = poly.lines.holes;
+  domain.source.region_lines.insert(domain.source.region_lines.end(), poly.lines.regions.begin(),
+                                    poly.lines.regions.end());
   return result;
 }
 
 PolyDomain read_poly_domain(const std::filesystem::path& path) {
-  return domain_from_poly(read_poly(path));
+  PolyDomain result = domain_from_poly(read_poly(path));
+  result.domain.source.file = path.string();
+  return result;
 }
 
 PolyDomain read_node_domain(const std::filesystem::path& path) {

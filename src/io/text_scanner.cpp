@@ -151,6 +151,7 @@ TextScanner::TextScanner(std::string_view text, std::string_view source_name)
 
 bool TextScanner::next_record() {
   while (next_line_ < end_) {
+    ++line_;
     const char* start = next_line_;
     const auto* newline =
         static_cast<const char*>(std::memchr(start, '\n', static_cast<std::size_t>(end_ - start)));
@@ -163,6 +164,7 @@ bool TextScanner::next_record() {
     while (p < content_end && is_space(*p)) ++p;
     if (p == content_end) continue;
     line_start_ = start;
+    record_line_ = line_;
     record_end_ = content_end;
     field_ = p;
     last_field_ = p;
@@ -280,8 +282,8 @@ void TextScanner::fail_bad_field(const FieldName& name, const char* field, const
 }
 
 void TextScanner::fail_at(const char* where, const std::string& message) const {
-  // Lines are counted only here: a failure is rare, and counting on the way would slow down
-  // every successful parse.
+  // `where` may lie past the current record (the end of the text): its line and column are
+  // counted afresh, which a failure, being rare, can afford.
   std::int64_t line = 1;
   const char* line_start = begin_;
   for (const char* p = begin_; p < where;) {

@@ -70,6 +70,8 @@ class TextScanner {
 
   // Moves to the next record, skipping blank and comment-only lines. False at the end of text.
   bool next_record();
+  // The 1-based line of the current record, for messages about its item after parsing.
+  [[nodiscard]] std::size_t record_line() const { return record_line_; }
   // True when the current record has no field left.
   [[nodiscard]] bool at_record_end();
 
@@ -113,6 +115,8 @@ class TextScanner {
   const char* record_end_;  // end of the current record's content ('#', line break or end)
   const char* field_;       // scanning position inside the current record
   const char* last_field_;  // start of the field read last (for messages)
+  std::size_t line_ = 0;    // lines consumed so far
+  std::size_t record_line_ = 0;
 };
 
 // Describes a field for messages: "x coordinate of vertex 12".

@@ -180,7 +180,8 @@ VertexHeader read_vertex_header(TextScanner& scanner) {
   return header;
 }
 
-void read_vertices(TextScanner& scanner, const VertexHeader& header, NodeFile& nodes) {
+void read_vertices(TextScanner& scanner, const VertexHeader& header, NodeFile& nodes,
+                   std::vector<std::size_t>* lines = nullptr) {
   const auto count = static_cast<std::size_t>(header.count);
   nodes.attribute_count = header.attributes;
   nodes.has_markers = header.markers;
@@ -199,6 +200,7 @@ void read_vertices(TextScanner& scanner, const VertexHeader& header, NodeFile& n
     const double x = scanner.read_real({"x coordinate", "vertex", number});
     const double y = scanner.read_real({"y coordinate", "vertex", number});
     nodes.points.push_back({x, y});
+    if (lines) lines->push_back(scanner.record_line());
     for (int a = 0; a < header.attributes; ++a) {
       nodes.attributes.push_back(scanner.read_real({"attribute", "vertex", number}));
     }
@@ -242,6 +244,7 @@ void read_segments(TextScanner& scanner, const VertexRange& vertices, PolyFile& 
     scanner.expect_record_end({"line", "segment", number},
                               poly.has_segment_markers ? "" : "the header announces no markers");
     poly.segments.push_back({a, b, marker});
+    poly.lines.segments.push_back(scanner.record_line());
   }
 }
 
@@ -259,6 +262,7 @@ void read_holes(TextScanner& scanner, PolyFile& poly) {
     const double y = scanner.read_real({"y coordinate", "hole", number});
     scanner.expect_record_end({"line", "hole", number});
     poly.holes.push_back({x, y});
+    poly.lines.holes.push_back(scanner.record_line());
   }
 }
 
@@ -283,6 +287,7 @@ void read_regions(TextScanner& scanner, PolyFile& poly) {
     if (!region.has_max_area) region.max_area = -1.0;
     scanner.expect_record_end({"line", "region", number});
     poly.regions.push_back(region);
+    poly.lines.regions.push_back(scanner.record_line());
   }
 }
 
@@ -839,7 +844,7 @@ PolyFile parse_poly(std::string_view text, std::string_view source_name,
   PolyFile poly;
   VertexRange vertices;
   if (header.count > 0) {
-    read_vertices(scanner, header, poly.nodes);
+    read_vertices(scanner, header, poly.nodes, &poly.lines.vertices);
     vertices.count = poly.nodes.points.size();
     vertices.first = poly.nodes.first_index;
   } else {

@@ -188,6 +188,8 @@ MeshResult generate(const Domain& input, const MeshOptions& options) {
     const Region& region = domain.regions[seed];
     std::ostringstream text;
     text.precision(17);
+    if (const std::size_t line = domain.source.region_line(seed); line != 0)
+      text << (domain.source.file.empty() ? "line " : domain.source.file + ":") << line << ": ";
     text << (region.hole ? "hole" : "region") << " point " << seed << " at (" << region.seed.x
          << ", " << region.seed.y << ") lies outside every region: ignored";
     result.diagnostics.push_back({Diagnostic::Level::kWarning, text.str()});

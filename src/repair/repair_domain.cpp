@@ -218,6 +218,21 @@ void split_edges_at_vertices_on_them(RepairResult& r) {
   r.source_edge = std::move(source);
 }
 
+// Merged vertices keep the place of the one kept, pieces of a split edge the place of the edge.
+void carry_source_positions(const SourcePositions& input, RepairResult& r) {
+  SourcePositions& source = r.domain.source;
+  if (!input.vertex_lines.empty()) {
+    source.vertex_lines.resize(r.input_vertex.size());
+    for (VertexId v = 0; v < r.input_vertex.size(); ++v)
+      source.vertex_lines[v] = input.vertex_line(r.input_vertex[v]);
+  }
+  if (!input.edge_lines.empty()) {
+    source.edge_lines.resize(r.source_edge.size());
+    for (EdgeId e = 0; e < r.source_edge.size(); ++e)
+      source.edge_lines[e] = input.edge_line(r.source_edge[e]);
+  }
+}
+
 }  // namespace
 
 RepairResult repair_domain(const Domain& domain) {
@@ -225,6 +240,7 @@ RepairResult repair_domain(const Domain& domain) {
   r.domain = domain;
   merge_coincident_vertices(r);
   split_edges_at_vertices_on_them(r);
+  carry_source_positions(domain.source, r);
   return r;
 }
 

@@ -136,9 +136,60 @@ TEST(CliBadInput, InvalidDomainsNameTheirEdgesAndWriteNothing) {
   EXPECT_EQ(run.status, 1) << run.err;
   EXPECT_TRUE(run.out.empty());
   EXPECT_THAT(run.err, StartsWith("error: invalid domain: 1 problem found\n"));
-  EXPECT_THAT(run.err, HasSubstr("error: [edge-crossing] edge 0 (vertices 0 -> 1) and edge 2 "
-                                 "(vertices 2 -> 3) cross at (0.5, 0.5)"));
+  // The segments of edges 0 and 2 are on lines 7 and 9 of the file.
+  EXPECT_THAT(run.err, HasSubstr("error: " + (dir / "bow.poly").string() +
+                                 ":7: [edge-crossing] edge 0 (vertices 0 -> 1) and edge 2 "
+                                 "(vertices 2 -> 3) cross at (0.5, 0.5) (lines 7, 9)"));
   EXPECT_EQ(folder_entries(dir), std::set<std::string>{"bow.poly"});
+  std::filesystem::remove_all(dir);
+}
+
+// Each domain reader gives validation the lines of its items: a repeated segment, a crossing
+// after a vertex on an edge split it, in .poly, JSON and .geo files.
+TEST(CliBadInput, DomainRuleViolationsNameTheLinesOfEveryReader) {
+  const auto dir = testing::scratch_dir("cli-bad-domain-lines");
+  struct Case {
+    std::string file;
+    std::string contents;
+    std::vector<std::string> expected;  // the first follows "error: <file>"
+  };
+  const std::vector<Case> cases = {
+      {"dup.poly",
+       "# a square with its last side twice\n4 2 0 0\n1 0 0\n2 1 0\n3 1 1\n4 0 1\n5 0\n"
+       "1 1 2\n2 2 3\n3 3 4\n4 4 1\n\n5 1 4\n0\n",
+       {":11: [duplicate-edge] edge 4 (vertices 0 -> 3) and edge 3 (vertices 3 -> 0)",
+        "(lines 11, 13)\n"}},
+      // Vertex 5 splits the first segment; the piece from it to vertex 2 crosses segment 5.
+      {"split.poly",
+       "6 2 0 0\n1 0 0\n2 2 0\n3 2 2\n4 0 2\n5 1 0\n6 1.5 -1\n5 0\n1 1 2\n2 2 3\n3 3 4\n"
+       "4 4 1\n5 3 6\n0\n",
+       {":9: [edge-crossing] edge 1 (vertices 4 -> 1) and edge 5 (vertices 2 -> 5)",
+        "(lines 9, 13)\n"}},
+      {"cross.json",
+       "{\n  \"vertices\": [\n    {\"x\": 0, \"y\": 0},\n    {\"x\": 1, \"y\": 0},\n"
+       "    {\"x\": 1, \"y\": 1},\n    {\"x\": 0, \"y\": 1}\n  ],\n  \"edges\": [\n"
+       "    {\"vertices\": [0, 2]},\n    {\"vertices\": [1, 3]},\n    {\"vertices\": [1, 2]},\n"
+       "    {\"vertices\": [3, 0]}\n  ]\n}\n",
+       {":9: [edge-crossing] edge 0 (vertices 0 -> 2) and edge 1 (vertices 1 -> 3) cross at "
+        "(0.5, 0.5) (lines 9, 10)\n"}},
+      {"cross.geo",
+       "Point(1) = {0, 0, 0};\nPoint(2) = {1, 0, 0};\nPoint(3) = {1, 1, 0};\n"
+       "Point(4) = {0, 1, 0};\n// the diagonals\nLine(1) = {1, 3};\nLine(2) = {2, 4};\n",
+       {":6: [edge-crossing] edge 0 (vertices 0 -> 2) and edge 1 (vertices 1 -> 3) cross at "
+        "(0.5, 0.5) (lines 6, 7)\n"}},
+  };
+  for (const Case& c : cases) {
+    write_text(dir / c.file, c.contents);
+    const auto run =
+        testing::run_command(testing::cli_path().string() + " mesh --quiet " +
+                             (dir / c.file).string() + " -o " + (dir / "out.ele").string());
+    EXPECT_EQ(run.status, 1) << c.file << "\n" << run.err;
+    EXPECT_THAT(run.err, HasSubstr("error: " + (dir / c.file).string() + c.expected.front()))
+        << c.file;
+    for (std::size_t i = 1; i < c.expected.size(); ++i)
+      EXPECT_THAT(run.err, HasSubstr(c.expected[i])) << c.file;
+    EXPECT_FALSE(std::filesystem::exists(dir / "out.ele")) << c.file;
+  }
   std::filesystem::remove_all(dir);
 }
 
@@ -151,7 +202,8 @@ TEST(CliBadInput, HoleOutsideEverythingIsAWarning) {
       testing::run_command(testing::cli_path().string() + " mesh " + (dir / "h.poly").string() +
                            " -o " + (dir / "out.ele").string());
   EXPECT_EQ(run.status, 0) << run.err;
-  EXPECT_THAT(run.err, HasSubstr("warning: hole point 0 at (9, 9) lies outside every region"));
+  EXPECT_THAT(run.err, HasSubstr("warning: " + (dir / "h.poly").string() +
+                                 ":12: hole point 0 at (9, 9) lies outside every region"));
   EXPECT_TRUE(std::filesystem::exists(dir / "out.ele"));
   std::filesystem::remove_all(dir);
 }

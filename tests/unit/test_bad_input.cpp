@@ -8,6 +8,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdint>
@@ -29,6 +30,7 @@
 #include "planemesh/io/gmsh_format.hpp"
 #include "planemesh/io/triangle_format.hpp"
 #include "planemesh/predicates.hpp"
+#include "planemesh/repair.hpp"
 #include "support/test_support.hpp"
 
 namespace {
@@ -503,6 +505,64 @@ TEST(BadInput, GeoScripts) {
   const std::size_t run =
       expect_rejected(cases, [](const std::string& text) { io::parse_geo(text, "in.geo"); });
   RecordProperty("cases", static_cast<int>(run));
+}
+
+// Domain rules broken in a file that parses: validation names the line of each item, from every
+// reader, and the lines survive the repairs that renumber vertices and split edges.
+std::vector<std::string> error_messages(const Domain& domain) {
+  std::vector<std::string> messages;
+  for (const Violation& v : validate(domain).violations) {
+    if (v.severity == Severity::kError) messages.push_back(v.message);
+  }
+  return messages;
+}
+
+// The number of messages that start with `start` and end with `end`.
+std::size_t count_of(const std::vector<std::string>& messages, const std::string& start,
+                     const std::string& end = {}) {
+  return static_cast<std::size_t>(std::count_if(
+      messages.begin(), messages.end(),
+      [&](const std::string& m) { return m.starts_with(start) && m.ends_with(end); }));
+}
+
+TEST(BadInput, DomainRuleViolationsNameTheirLines) {
+  // Vertex 2 repeats vertex 1 (merged: later ids shift down), vertex 6 lies on the first side
+  // (which it splits), the segment on line 14 repeats the one on line 11, and the one on line 15
+  // crosses the piece of the first side (line 10) from vertex 6 to vertex 3.
+  const std::string poly =
+      "7 2 0 0\n1 0 0\n2 0 0\n3 2 0\n4 2 2\n5 0 2\n6 1 0\n7 1.5 -1\n6 0\n1 2 3\n2 3 4\n3 4 5\n"
+      "4 5 1\n5 4 3\n6 4 7\n0\n";
+  const auto from_poly = error_messages(
+      repair_domain(io::domain_from_poly(io::parse_poly(poly, "in.poly")).domain).domain);
+  EXPECT_EQ(from_poly.size(), 2u) << ::testing::PrintToString(from_poly);
+  EXPECT_EQ(count_of(from_poly, "line 11: [duplicate-edge]", "(lines 11, 14)"), 1u)
+      << ::testing::PrintToString(from_poly);
+  EXPECT_EQ(count_of(from_poly, "line 10: [edge-crossing]", "(lines 10, 15)"), 1u)
+      << ::testing::PrintToString(from_poly);
+
+  // Validated as read: vertices 1 and 2 coincide, so the edge between them has zero length.
+  const std::string json =
+      "{\"vertices\": [{\"x\": 0, \"y\": 0}, {\"x\": 1, \"y\": 0},\n"
+      "  {\"x\": 1, \"y\": 0},\n  {\"x\": 0, \"y\": 1}],\n"
+      " \"edges\": [\n  {\"vertices\": [0, 1]},\n  {\"vertices\": [1, 2]},\n"
+      "  {\"vertices\": [2, 3]}, {\"vertices\": [3, 0]}],\n"
+      " \"regions\": [\n  {\"seed\": [5, 5], \"max_area\": -1}]}\n";
+  const auto from_json = error_messages(io::parse_domain_json(json, "in.json"));
+  EXPECT_EQ(count_of(from_json, "in.json:1: [coincident-vertices]", "(lines 1, 2)"), 1u)
+      << ::testing::PrintToString(from_json);
+  EXPECT_EQ(count_of(from_json, "in.json:6: [zero-length-edge]"), 1u)
+      << ::testing::PrintToString(from_json);
+  EXPECT_EQ(count_of(from_json, "in.json:9: [invalid-region]"), 1u)
+      << ::testing::PrintToString(from_json);
+
+  const std::string geo =
+      "Point(1) = {0, 0, 0};\nPoint(2) = {1, 0, 0};\nPoint(3) = {1, 1, 0};\nPoint(4) = {0, 1, 0};\n"
+      "Line(1) = {1, 2};\nLine(2) = {2, 3};\nLine(3) = {3, 4};\nLine(4) = {4, 1};\n"
+      "Line(5) = {1, 3};\n// the other diagonal\nLine(6) = {2, 4};\n";
+  const auto from_geo = error_messages(io::parse_geo(geo, "in.geo").domain);
+  EXPECT_EQ(from_geo.size(), 1u) << ::testing::PrintToString(from_geo);
+  EXPECT_EQ(count_of(from_geo, "in.geo:9: [edge-crossing] edge 4", "(lines 9, 11)"), 1u)
+      << ::testing::PrintToString(from_geo);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -85,6 +85,16 @@ struct PolyFile {
     bool has_max_area;  // max_area > 0
   };
   std::vector<Region> regions;
+
+  // The 1-based line of each vertex (empty when they are in a separate .node file), segment,
+  // hole and region, for messages about them after parsing.
+  struct Lines {
+    std::vector<std::size_t> vertices;
+    std::vector<std::size_t> segments;
+    std::vector<std::size_t> holes;
+    std::vector<std::size_t> regions;
+  };
+  Lines lines;
 };
 
 // Parses the text of a .poly file: the vertex section (as in a .node file), then
