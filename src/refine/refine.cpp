@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <numbers>
 #include <sstream>
 #include <unordered_map>
@@ -212,7 +213,9 @@ class Refiner {
   // across such a wedge cannot be mended and are left alone.
   void find_small_input_angles() {
     if (small_input_angle_ <= 0.0) return;
-    std::unordered_map<VertexId, std::vector<std::pair<double, EdgeId>>> around;
+    // By vertex: a wedge stops where another one already holds its pair, so the order of the
+    // apices decides how far each goes, and must not depend on hashing.
+    std::map<VertexId, std::vector<std::pair<double, EdgeId>>> around;
     for (const ConstraintSegment& s : boundary_.segments) {
       for (const auto& [apex, other] : {std::pair{s.a, s.b}, {s.b, s.a}}) {
         if (!(mesh_.vertex_flags(apex) & kVertexFixed)) continue;
