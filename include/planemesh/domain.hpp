@@ -116,7 +116,11 @@ struct Domain {
   // vertex ids are out of range or its shape is malformed.
   [[nodiscard]] Curve curve(EdgeId edge) const;
 
-  friend bool operator==(const Domain&, const Domain&) = default;
+  // Where the items were read from is no part of the domain: a domain written and read back
+  // equals the one written.
+  friend bool operator==(const Domain& a, const Domain& b) {
+    return a.vertices == b.vertices && a.edges == b.edges && a.regions == b.regions;
+  }
 };
 
 // -- Faces ---------------------------------------------------------------------------------------

@@ -207,10 +207,10 @@ class Refiner {
   }
 
   // Pairs of domain edges that meet at a vertex at an angle below the bound, measured between
-  // their first segments. Nodes on one of them do not encroach segments of the other: in a thin
-  // wedge each side's nodes lie in the other side's diametral circles until the segments are as
-  // short as the wedge is wide, a cascade of splits without end at a tiny angle; the triangles
-  // across such a wedge cannot be mended and are left alone.
+  // their first segments. Nodes on one of them do not encroach segments
+  // of the other: in a thin wedge each side's nodes lie in the other side's diametral circles until
+  // the segments are as short as the wedge is wide, a cascade of splits without end at a tiny
+  // angle; the triangles across such a wedge cannot be mended and are left alone.
   void find_small_input_angles() {
     if (small_input_angle_ <= 0.0) return;
     // By vertex: a wedge stops where another one already holds its pair, so the order of the
@@ -915,7 +915,7 @@ class Refiner {
   std::vector<std::pair<VertexId, VertexId>> queue_;
   std::vector<std::pair<VertexId, VertexId>> pending_;
   std::vector<ShellTag> shells_;
-  double small_input_angle_ = 0.0;    // radians: the bound
+  double small_input_angle_ = 0.0;    // radians: wedges below it are left alone
   std::vector<EdgeId> edge_of_node_;  // the domain edge a segment node lies on, or kInvalid
   std::unordered_set<std::uint64_t> small_pairs_;    // edge_key of edge pairs at small angles
   std::vector<std::vector<EdgeId>> incident_edges_;  // per domain vertex, once a wedge needs it

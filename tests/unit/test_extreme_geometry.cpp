@@ -345,10 +345,11 @@ TEST(ExtremeGeometry, TinyInputAngles) {
     const std::string name = "angle_" + std::to_string(degrees);
     const Outcome o =
         mesh_and_check(name, poly, {.area = loop_area(corners), .all_angles_bounded = false});
-    // Only the triangles at the tip keep its angle, and they are counted.
+    // Only the triangles in the wedge of the tip fall below the bound, and they are counted.
+    // Its sides are not split for each other's nodes, so they keep about its angle, not exactly.
     const QualityStats stats = quality_stats(o.result.mesh);
     EXPECT_GT(o.result.refinement.left_small_angle, 0u) << name;
-    EXPECT_GE(stats.min_angle, degrees * (1 - 1e-6)) << name;
+    EXPECT_GE(stats.min_angle, 0.99 * degrees) << name;
   }
 }
 
