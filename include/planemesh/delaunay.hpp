@@ -31,8 +31,8 @@ enum class Retriangulation {
 enum class InsertionOrder {
   kRandom,   // uniformly shuffled with the seed (the paper's randomised order)
   kHilbert,  // along a Hilbert curve over the bounding box: consecutive points are close
-  kBrio,     // biased randomised insertion order: random rounds of doubling size, each along a
-             // Hilbert curve (Amenta, Choi, Rote)
+  kBrio,     // biased randomised insertion order: random rounds, each seven times the size of
+             // all before it and sorted along a Hilbert curve (Amenta, Choi, Rote)
 };
 
 enum class PointLocation {

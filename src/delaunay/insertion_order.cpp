@@ -138,12 +138,16 @@ std::vector<VertexId> insertion_order(std::span<const Point> points, InsertionOr
       // One gather in the shuffled order, after which each round reads its points in sequence.
       LargeArray<Point> shuffled(ids.size());
       for (std::size_t i = 0; i < ids.size(); ++i) shuffled[i] = points[ids[i]];
-      // Rounds: the last holds half of the points, the one before a quarter, ... down to a first
-      // round small enough to need no order at all.
+      // Rounds: the last holds seven eighths of the points, the one before seven eighths of the
+      // rest, ... down to a first round small enough to need no order at all. Each round sweeps
+      // the whole mesh, and the triangles it meets were made by all earlier rounds, each in its
+      // own stretch of memory: halving rounds (17 at 4M points) made BRIO slower than pure Hilbert
+      // order at 4M points; eighths (7 rounds) keep the randomness that avoids Hilbert order's
+      // quadratic cases and made insertion about 10 % faster at 1M and 4M points.
       constexpr std::size_t kFirstRound = 64;
       std::size_t end = ids.size();
       while (end > kFirstRound) {
-        const std::size_t begin = end / 2;
+        const std::size_t begin = end / 8;
         hilbert_sort(std::span<const Point>(shuffled).subspan(begin, end - begin),
                      std::span<VertexId>(ids).subspan(begin, end - begin));
         end = begin;
