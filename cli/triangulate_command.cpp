@@ -32,7 +32,7 @@ const char* const kTriangulateHelp =
     "                               ramp by the alpha coefficient, with a legend); default region\n"
     "  --svg-window X0,Y0,X1,Y1     .svg shows only this part of the plane (a zoom)\n"
     "  --algorithm NAME             bowyer-watson (empty circumcircle) or flip (inner angles);\n"
-    "                               default bowyer-watson\n"
+    "                               default flip\n"
     "  --insertion-order NAME       brio, hilbert or random; default brio (also accepted as\n"
     "                               --order NAME, as in the mesh command)\n"
     "  --locate NAME                start of the point location walk: auto (quadtree for random\n"

@@ -42,7 +42,11 @@ enum class PointLocation {
 };
 
 struct DelaunayOptions {
-  Retriangulation retriangulation = Retriangulation::kEmptyCircumcircle;
+  // Flips by default: on point sets they touch fewer triangles per insertion than the cavity
+  // search and were 5 to 20 % faster in BRIO order at 1M and 4M points (both give the same
+  // triangulation in general position). The meshing pipeline keeps the cavity
+  // (BoundaryOptions).
+  Retriangulation retriangulation = Retriangulation::kInnerAngles;
   InsertionOrder order = InsertionOrder::kBrio;
   PointLocation location = PointLocation::kAutomatic;
   std::uint64_t seed = 1;

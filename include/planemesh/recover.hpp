@@ -52,7 +52,9 @@ struct RecoveryStats {
 };
 
 struct BoundaryOptions {
-  DelaunayOptions delaunay{};
+  // Boundary nodes and refinement insert by the cavity criterion unless asked otherwise, so that
+  // meshes do not follow the point-set default of DelaunayOptions.
+  DelaunayOptions delaunay{.retriangulation = Retriangulation::kEmptyCircumcircle};
   RecoveryOptions recovery{};
 };
 
