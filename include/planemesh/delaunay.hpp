@@ -42,8 +42,8 @@ enum class PointLocation {
 };
 
 struct DelaunayOptions {
-  // Flips by default: on point sets they touch fewer triangles per insertion than the cavity
-  // search and were 5 to 20 % faster in BRIO order at 1M and 4M points (both give the same
+  // Flips by default: in BRIO order they were 3 to 20 % faster than the cavity search on 1M
+  // uniform points, in every alternating run, and as fast at 4M points (both give the same
   // triangulation in general position). The meshing pipeline keeps the cavity
   // (BoundaryOptions).
   Retriangulation retriangulation = Retriangulation::kInnerAngles;
