@@ -42,7 +42,7 @@ enum class PointLocation {
 };
 
 struct DelaunayOptions {
-  // Flips by default: in BRIO order they were 3 to 20 % faster than the cavity search on 1M
+  // Flips by default: in BRIO order they were 3 to 23 % faster than the cavity search on 1M
   // uniform points, in every alternating run, and as fast at 4M points (both give the same
   // triangulation in general position). The meshing pipeline keeps the cavity
   // (BoundaryOptions).
