@@ -31,8 +31,8 @@ enum class Retriangulation {
 enum class InsertionOrder {
   kRandom,   // uniformly shuffled with the seed (the paper's randomised order)
   kHilbert,  // along a Hilbert curve over the bounding box: consecutive points are close
-  kBrio,     // biased randomised insertion order: random rounds of doubling size, each along a
-             // Hilbert curve (Amenta, Choi, Rote)
+  kBrio,     // biased randomised insertion order: random rounds, each seven times the size of
+             // all before it and sorted along a Hilbert curve (Amenta, Choi, Rote)
 };
 
 enum class PointLocation {
@@ -42,7 +42,11 @@ enum class PointLocation {
 };
 
 struct DelaunayOptions {
-  Retriangulation retriangulation = Retriangulation::kEmptyCircumcircle;
+  // Flips by default: in BRIO order they were 3 to 23 % faster than the cavity search on 1M
+  // uniform points, in every alternating run, and as fast at 4M points (both give the same
+  // triangulation in general position). The meshing pipeline keeps the cavity
+  // (BoundaryOptions).
+  Retriangulation retriangulation = Retriangulation::kInnerAngles;
   InsertionOrder order = InsertionOrder::kBrio;
   PointLocation location = PointLocation::kAutomatic;
   std::uint64_t seed = 1;
