@@ -49,8 +49,9 @@ enum class RenumberMethod { kNone, kBfs, kBfsDistance, kRcm };
 // Throws Error(kInvalidInput) naming the accepted names for an unknown one.
 [[nodiscard]] RenumberMethod parse_renumber_method(std::string_view name);
 
-// Band and envelope of the P1 stiffness pattern: entry (i, j) is nonzero when i == j or the two
-// nodes share a triangle edge.
+// Band and envelope of the stiffness pattern of the elements: entry (i, j) is nonzero when
+// i == j or the two nodes belong to one element (its 3 corners, or its 6 nodes in a
+// second-order mesh).
 struct MatrixProfile {
   std::uint64_t bandwidth = 0;  // max |i - j| over the edges
   // Sum over the rows i of i - f(i), f(i) the lowest column j <= i of row i (f(i) = i for a row

@@ -59,6 +59,7 @@ Json pass_json(const PassReport& r) {
 MeshStatistics mesh_statistics(const Mesh& mesh) {
   MeshStatistics s;
   s.quality = quality_stats(mesh);
+  s.profile = matrix_profile(mesh);  // also checks the node ids used below
   s.vertices = mesh.points.size();
   s.triangles = mesh.triangles.size();
   s.segments = mesh.segments.size();
@@ -73,12 +74,13 @@ MeshStatistics mesh_statistics(const Mesh& mesh) {
     ratio_sum += ratio;
     ratio_min = std::min(ratio_min, ratio);
   }
+  for (const auto& midside : mesh.midside_nodes)
+    for (const VertexId v : midside) used[v] = true;
   s.triangle_vertices = static_cast<std::size_t>(std::count(used.begin(), used.end(), true));
   if (!mesh.triangles.empty()) {
     s.min_radius_ratio = ratio_min;
     s.mean_radius_ratio = ratio_sum / static_cast<double>(mesh.triangles.size());
   }
-  s.profile = matrix_profile(mesh);
   return s;
 }
 

@@ -586,16 +586,36 @@ std::vector<VertexId> renumbering_order(const Mesh& mesh, RenumberMethod method)
 MatrixProfile matrix_profile(const Mesh& mesh) {
   check_triangle_vertices(mesh);
   const auto n = static_cast<VertexId>(mesh.points.size());
-  // Every vertex of a triangle shares an edge with the other two, so the lowest column of row v
-  // is the lowest vertex of the triangles around v.
+  const bool quadratic = !mesh.midside_nodes.empty();
+  if (quadratic && mesh.midside_nodes.size() != mesh.triangles.size()) {
+    throw Error(ErrorCode::kInvalidInput, std::to_string(mesh.midside_nodes.size()) +
+                                              " mid-side node triples for " +
+                                              std::to_string(mesh.triangles.size()) + " triangles");
+  }
+  // All nodes of an element couple, so the lowest column of row v is the lowest node of the
+  // elements around v.
   std::vector<VertexId> lowest(n);
   for (VertexId v = 0; v < n; ++v) lowest[v] = v;
   MatrixProfile result;
-  for (const auto& t : mesh.triangles) {
-    const VertexId lo = std::min({t[0], t[1], t[2]});
-    const VertexId hi = std::max({t[0], t[1], t[2]});
+  std::array<VertexId, 6> nodes{};
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    std::copy(mesh.triangles[t].begin(), mesh.triangles[t].end(), nodes.begin());
+    std::size_t count = 3;
+    if (quadratic) {
+      for (const VertexId m : mesh.midside_nodes[t]) {
+        if (m >= n) {
+          throw Error(ErrorCode::kInvalidInput,
+                      "triangle " + std::to_string(t) + " has mid-side node " + std::to_string(m) +
+                          " of a mesh with " + std::to_string(n) + " vertices");
+        }
+        nodes[count++] = m;
+      }
+    }
+    const auto element = std::span(nodes).first(count);
+    const VertexId lo = *std::min_element(element.begin(), element.end());
+    const VertexId hi = *std::max_element(element.begin(), element.end());
     result.bandwidth = std::max<std::uint64_t>(result.bandwidth, hi - lo);
-    for (const VertexId v : t) lowest[v] = std::min(lowest[v], lo);
+    for (const VertexId v : element) lowest[v] = std::min(lowest[v], lo);
   }
   for (VertexId v = 0; v < n; ++v) result.profile += v - lowest[v];
   return result;

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "planemesh/error.hpp"
+#include "planemesh/io/domain_json.hpp"
 #include "planemesh/io/domain_readers.hpp"
 #include "planemesh/pipeline.hpp"
 #include "planemesh/renumber.hpp"
@@ -284,6 +285,39 @@ TEST(MatrixProfile, SmallMeshByHand) {
   const MatrixProfile p = matrix_profile(mesh);
   EXPECT_EQ(p.bandwidth, 2u);
   EXPECT_EQ(p.profile, 5u);
+}
+
+TEST(MatrixProfile, SixNodeElementsCoupleAllTheirNodes) {
+  // The two triangles above with mid-side nodes 4-8: every node of an element reaches the
+  // element's lowest node.
+  Mesh mesh;
+  mesh.points = {{0, 1},   {1, 1},      {0.5, 0},  {1, 0},  {0.25, 0.5},
+                 {0.5, 1}, {0.75, 0.5}, {0.75, 0}, {1, 0.5}};
+  mesh.triangles = {{0, 2, 1}, {1, 2, 3}};
+  mesh.midside_nodes = {{6, 5, 4}, {7, 8, 6}};
+  const MatrixProfile p = matrix_profile(mesh);
+  EXPECT_EQ(p.bandwidth, 7u);  // 1-8
+  // Rows 1, 2, 4, 5, 6 reach 0; rows 3, 7, 8 reach 1.
+  EXPECT_EQ(p.profile, 1u + 2 + 2 + 4 + 5 + 6 + 6 + 7);
+  mesh.midside_nodes[1][0] = 9;
+  EXPECT_THROW((void)matrix_profile(mesh), Error);
+}
+
+// Mid-side nodes are numbered among the corners: the band of a renumbered 6-node mesh is about
+// the corners' band times the ratio of nodes to corners, not the corner count.
+TEST(MatrixProfile, SecondOrderMeshKeepsTheRenumberedBand) {
+  const auto domain = testing::source_dir() / "examples" / "curved_domain.json";
+  MeshOptions options;
+  const Mesh linear = generate(io::read_domain_json(domain), options).mesh;
+  options.order = 2;
+  const Mesh quadratic = generate(io::read_domain_json(domain), options).mesh;
+  const MatrixProfile p1 = matrix_profile(linear);
+  const MatrixProfile p2 = matrix_profile(quadratic);
+  const double ratio =
+      static_cast<double>(quadratic.points.size()) / static_cast<double>(linear.points.size());
+  EXPECT_GE(static_cast<double>(p2.bandwidth), static_cast<double>(p1.bandwidth));
+  EXPECT_LE(static_cast<double>(p2.bandwidth), 1.5 * ratio * static_cast<double>(p1.bandwidth));
+  EXPECT_LE(static_cast<double>(p2.profile), 1.5 * ratio * ratio * static_cast<double>(p1.profile));
 }
 
 TEST(MatrixProfile, NaturalGridNumbering) {

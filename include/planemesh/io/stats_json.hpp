@@ -9,7 +9,7 @@
 //   area {min, max}                           signed: negative for an inverted triangle
 //   min_angle_histogram {bin_degrees, counts} triangles by smallest angle, bins of 10 degrees
 //   degree_histogram {counts, last_bin_min_degree}   vertices by number of incident edges
-//   matrix {bandwidth, profile}               of the P1 matrix in the mesh's numbering
+//   matrix {bandwidth, profile}               of the elements' matrix in the mesh's numbering
 // and, from a MeshResult:
 //   stages [{stage, seconds, cpu_seconds, peak_memory_bytes, vertices, triangles}]
 //                                   time, the process's peak memory and the size after each stage
@@ -33,7 +33,7 @@ namespace planemesh::io {
 
 struct MeshStatistics {
   std::size_t vertices = 0;           // every point of the mesh
-  std::size_t triangle_vertices = 0;  // the distinct corners of its triangles
+  std::size_t triangle_vertices = 0;  // the distinct nodes of its elements (corners, mid-sides)
   std::size_t triangles = 0;
   std::size_t segments = 0;
   std::size_t regions = 0;  // distinct sub-domain ids, 0 when the mesh has none
