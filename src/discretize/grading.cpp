@@ -26,15 +26,6 @@ constexpr int kMaxNewtonIterations = 60;
 // whatever the tolerance; the tolerance only limits what an inflection inside one chord hides.
 constexpr double kTurningFlatness = 1e-4;
 
-double distance_to_segment(Point p, Point a, Point b) {
-  const double dx = b.x - a.x;
-  const double dy = b.y - a.y;
-  const double squared = dx * dx + dy * dy;
-  double t = squared > 0.0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / squared : 0.0;
-  t = std::clamp(t, 0.0, 1.0);
-  return std::hypot(p.x - (a.x + t * dx), p.y - (a.y + t * dy));
-}
-
 double speed(const Curve& curve, double s) {
   const Point d = curve.derivative(s);
   return std::hypot(d.x, d.y);

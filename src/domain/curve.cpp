@@ -166,15 +166,6 @@ double length_between(const CurveState& c, double s0, double s1) {
   return total;
 }
 
-double distance_to_segment(Point p, Point a, Point b) {
-  const double dx = b.x - a.x;
-  const double dy = b.y - a.y;
-  const double squared = dx * dx + dy * dy;
-  double t = squared > 0.0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / squared : 0.0;
-  t = std::clamp(t, 0.0, 1.0);
-  return std::hypot(p.x - (a.x + t * dx), p.y - (a.y + t * dy));
-}
-
 // An upper bound of the maximum of the convex function `value` along the curve on [s0, s1],
 // within relative * best + absolute of the true maximum.
 template <class Value>

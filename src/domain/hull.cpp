@@ -53,15 +53,6 @@ bool outside_some_edge(const std::vector<Point>& hull, const std::vector<Point>&
   return false;
 }
 
-double distance_to_segment(Point p, Point a, Point b) {
-  const double dx = b.x - a.x;
-  const double dy = b.y - a.y;
-  const double squared = dx * dx + dy * dy;
-  double t = squared > 0.0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / squared : 0.0;
-  t = std::clamp(t, 0.0, 1.0);
-  return std::hypot(p.x - (a.x + t * dx), p.y - (a.y + t * dy));
-}
-
 // The distance from p to the boundary of the polygon (p outside it).
 double distance_outside(const std::vector<Point>& hull, Point p) {
   if (hull.size() == 1) return std::hypot(p.x - hull[0].x, p.y - hull[0].y);

@@ -17,14 +17,6 @@ double distance(Point a, Point b) {
   return std::hypot(a.x - b.x, a.y - b.y);
 }
 
-double distance_to_segment(Point p, Point a, Point b) {
-  const double dx = b.x - a.x;
-  const double dy = b.y - a.y;
-  const double t =
-      std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
-  return distance(p, {a.x + t * dx, a.y + t * dy});
-}
-
 // Composite Simpson rule, independent of the library's quadrature.
 template <class F>
 double simpson(const F& f, double a, double b, int intervals) {
