@@ -83,7 +83,8 @@ struct RenumberStats {
 RenumberStats renumber(Mesh& mesh, RenumberMethod method);
 
 // Renumbers the mesh in place by a given order, as renumber() applies its own: `new_id` is
-// indexed by old id and must be a permutation of 0 .. vertex_count() - 1. Throws
+// indexed by old id and must be a permutation of 0 .. vertex_count() - 1. A second-order mesh
+// is renumbered too, its mid-side nodes moving with their triangles and segments. Throws
 // Error(kInvalidInput), leaving the mesh unchanged, when it is not or the mesh is inconsistent.
 void apply_renumbering(Mesh& mesh, std::span<const VertexId> new_id);
 

@@ -13,6 +13,7 @@
 #include "io/mesh_neighbors.hpp"
 #include "planemesh/curvilinear.hpp"
 #include "planemesh/predicates.hpp"
+#include "planemesh/renumber.hpp"
 
 namespace planemesh {
 
@@ -255,32 +256,7 @@ void interleave_midside_nodes(Mesh& mesh, VertexId first_midside) {
   std::vector<VertexId> new_id(n);
   for (VertexId v = 0; v < n; ++v) new_id[v] = static_cast<VertexId>(slot[anchor[v]]++);
 
-  std::vector<Point> points(n);
-  for (std::size_t v = 0; v < n; ++v) points[new_id[v]] = mesh.points[v];
-  mesh.points.swap(points);
-  if (!mesh.point_markers.empty()) {
-    std::vector<int> markers(n);
-    for (std::size_t v = 0; v < n; ++v) markers[new_id[v]] = mesh.point_markers[v];
-    mesh.point_markers.swap(markers);
-  }
-  if (mesh.attribute_count > 0) {
-    const auto width = static_cast<std::size_t>(mesh.attribute_count);
-    std::vector<double> attributes(mesh.point_attributes.size());
-    for (std::size_t v = 0; v < n; ++v) {
-      std::copy_n(mesh.point_attributes.begin() + static_cast<std::ptrdiff_t>(v * width), width,
-                  attributes.begin() + static_cast<std::ptrdiff_t>(new_id[v] * width));
-    }
-    mesh.point_attributes.swap(attributes);
-  }
-  for (auto& corners : mesh.triangles)
-    for (VertexId& v : corners) v = new_id[v];
-  for (auto& nodes : mesh.midside_nodes)
-    for (VertexId& v : nodes) v = new_id[v];
-  for (MeshSegment& s : mesh.segments) {
-    s.a = new_id[s.a];
-    s.b = new_id[s.b];
-    s.midside = new_id[s.midside];
-  }
+  apply_renumbering(mesh, new_id);
 }
 
 }  // namespace

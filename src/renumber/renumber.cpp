@@ -33,13 +33,13 @@ constexpr std::array<NamedMethod, 4> kMethods{{
   throw Error(ErrorCode::kInvalidInput, "cannot renumber the mesh: " + message);
 }
 
-// Everything but the triangles' vertex references, which renumbering_order checks.
-void check_arrays(const Mesh& mesh) {
+// Everything but the triangles' vertex references, which renumbering_order checks. Computing an
+// order needs a 3-node mesh (mid-side nodes are numbered from their corners, curvilinear.hpp);
+// applying one does not.
+void check_arrays(const Mesh& mesh, bool second_order_allowed) {
   const std::size_t n = mesh.points.size();
   const std::size_t t = mesh.triangles.size();
   if (mesh.attribute_count < 0) fail("negative attribute count");
-  // Mid-side nodes are numbered from their triangles (curvilinear.hpp): renumber before them.
-  if (mesh.order() != 1) fail("it has 6-node triangles; renumber the 3-node mesh");
   if (mesh.point_attributes.size() != n * static_cast<std::size_t>(mesh.attribute_count)) {
     fail(std::to_string(mesh.point_attributes.size()) + " point attributes for " +
          std::to_string(n) + " vertices of " + std::to_string(mesh.attribute_count) +
@@ -54,7 +54,21 @@ void check_arrays(const Mesh& mesh) {
          " triangles");
   }
   if (!mesh.midside_nodes.empty()) {
-    fail("it has 6-node triangles; renumber the 3-node mesh before making it quadratic");
+    if (!second_order_allowed) {
+      fail("it has 6-node triangles; renumber the 3-node mesh before making it quadratic");
+    }
+    if (mesh.midside_nodes.size() != t) {
+      fail(std::to_string(mesh.midside_nodes.size()) + " mid-side node triples for " +
+           std::to_string(t) + " triangles");
+    }
+    for (std::size_t i = 0; i < t; ++i) {
+      for (const VertexId m : mesh.midside_nodes[i]) {
+        if (m >= n) {
+          fail("triangle " + std::to_string(i) + " has mid-side node " + std::to_string(m) +
+               " beyond the " + std::to_string(n) + " vertices");
+        }
+      }
+    }
   }
   if (!mesh.triangle_regions.empty() && mesh.triangle_regions.size() != t) {
     fail(std::to_string(mesh.triangle_regions.size()) + " triangle regions for " +
@@ -70,7 +84,7 @@ void check_arrays(const Mesh& mesh) {
   }
   for (std::size_t i = 0; i < mesh.segments.size(); ++i) {
     const MeshSegment& s = mesh.segments[i];
-    if (s.a >= n || s.b >= n) {
+    if (s.a >= n || s.b >= n || (mesh.order() == 2 && s.midside >= n)) {
       fail("segment " + std::to_string(i) + " (" + std::to_string(s.a) + ", " +
            std::to_string(s.b) + ") refers to a vertex beyond the " + std::to_string(n) +
            " vertices");
@@ -100,9 +114,13 @@ void move_vertices(Mesh& mesh, std::span<const VertexId> new_id) {
   for (auto& t : mesh.triangles) {
     for (VertexId& v : t) v = new_id[v];
   }
+  for (auto& nodes : mesh.midside_nodes) {
+    for (VertexId& v : nodes) v = new_id[v];
+  }
   for (MeshSegment& s : mesh.segments) {
     s.a = new_id[s.a];
     s.b = new_id[s.b];
+    if (mesh.order() == 2) s.midside = new_id[s.midside];
   }
 }
 
@@ -153,6 +171,11 @@ void move_triangles(Mesh& mesh, const std::vector<TriangleId>& order) {
   std::vector<std::array<VertexId, 3>> triangles(count);
   for (std::size_t i = 0; i < count; ++i) triangles[i] = mesh.triangles[order[i]];
   mesh.triangles.swap(triangles);
+  if (!mesh.midside_nodes.empty()) {
+    std::vector<std::array<VertexId, 3>> midside(count);
+    for (std::size_t i = 0; i < count; ++i) midside[i] = mesh.midside_nodes[order[i]];
+    mesh.midside_nodes.swap(midside);
+  }
   if (!mesh.neighbors.empty()) {
     std::vector<TriangleId> new_index(count);
     for (std::size_t i = 0; i < count; ++i) new_index[order[i]] = static_cast<TriangleId>(i);
@@ -194,7 +217,7 @@ RenumberMethod parse_renumber_method(std::string_view name) {
 }
 
 void apply_renumbering(Mesh& mesh, std::span<const VertexId> new_id) {
-  check_arrays(mesh);
+  check_arrays(mesh, true);
   const std::size_t n = mesh.points.size();
   if (new_id.size() != n) {
     fail(std::to_string(new_id.size()) + " new ids for " + std::to_string(n) + " vertices");
@@ -220,7 +243,7 @@ void apply_renumbering(Mesh& mesh, std::span<const VertexId> new_id) {
 }
 
 RenumberStats renumber(Mesh& mesh, RenumberMethod method) {
-  check_arrays(mesh);
+  check_arrays(mesh, false);
   RenumberStats stats;
   stats.before = matrix_profile(mesh);
   const auto begin = std::chrono::steady_clock::now();

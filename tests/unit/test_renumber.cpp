@@ -320,6 +320,41 @@ TEST(MatrixProfile, SecondOrderMeshKeepsTheRenumberedBand) {
   EXPECT_LE(static_cast<double>(p2.profile), 1.5 * ratio * ratio * static_cast<double>(p1.profile));
 }
 
+// A given order renumbers a second-order mesh as well: every element keeps its six points and
+// every segment its mid-side point.
+TEST(ApplyRenumbering, SecondOrderMeshesMoveTheirMidsideNodes) {
+  MeshOptions options;
+  options.order = 2;
+  const Mesh before =
+      generate(io::read_domain_json(testing::source_dir() / "examples" / "curved_domain.json"),
+               options)
+          .mesh;
+  Mesh after = before;
+  std::vector<VertexId> new_id(before.points.size());
+  for (std::size_t v = 0; v < new_id.size(); ++v)
+    new_id[v] = static_cast<VertexId>(new_id.size() - 1 - v);
+  apply_renumbering(after, new_id);
+  const auto element_points = [](const Mesh& mesh) {
+    std::multiset<std::vector<std::pair<double, double>>> elements;
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+      std::vector<std::pair<double, double>> nodes;
+      for (const VertexId v : mesh.triangles[t])
+        nodes.emplace_back(mesh.points[v].x, mesh.points[v].y);
+      for (const VertexId v : mesh.midside_nodes[t])
+        nodes.emplace_back(mesh.points[v].x, mesh.points[v].y);
+      elements.insert(nodes);
+    }
+    return elements;
+  };
+  EXPECT_EQ(element_points(after), element_points(before));
+  ASSERT_EQ(after.segments.size(), before.segments.size());
+  for (std::size_t s = 0; s < before.segments.size(); ++s) {
+    EXPECT_EQ(after.points[after.segments[s].midside], before.points[before.segments[s].midside]);
+  }
+  after.midside_nodes.pop_back();
+  EXPECT_THROW(apply_renumbering(after, new_id), Error);
+}
+
 TEST(MatrixProfile, NaturalGridNumbering) {
   // Row by row, the lowest neighbour of a node above the first row is the one below-left of it.
   const int columns = 60;
