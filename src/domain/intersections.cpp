@@ -1,9 +1,10 @@
 // Crossing, touching and vertex-on-edge checks for all edges of a domain at once.
 //
-// Every edge is cut into flat pieces (pieces.hpp) that go into a uniform grid of about as many
-// cells as pieces; only pieces whose boxes share a cell are compared, and each pair is compared
-// once, in the cell that holds the lower-left corner of the intersection of their boxes. This
-// keeps the work near-linear for domains of tens of thousands of edges.
+// Every edge is cut into flat pieces (pieces.hpp) that go into a sparse grid of cells about as
+// large as the pieces; only pieces whose boxes share a cell are compared, and each pair is
+// compared once, in the cell that holds the lower-left corner of the intersection of their
+// boxes. This keeps the work near-linear, for boundaries of a million edges as for pieces spread
+// over the area.
 //
 // Two straight edges are compared exactly with orient2d: a proper crossing is an edge crossing;
 // an end point on the other segment (a T-junction, or a collinear overlap) is found by the vertex
@@ -24,6 +25,7 @@
 #include <cmath>
 #include <cstdint>
 #include <set>
+#include <unordered_map>
 #include <utility>
 
 #include "domain/format.hpp"
@@ -35,7 +37,6 @@ namespace planemesh::detail {
 namespace {
 
 constexpr int kMaxContactIterations = 20000;
-constexpr int kMaxGridSide = 4096;
 
 struct Item {
   const Piece* piece;
@@ -43,67 +44,131 @@ struct Item {
   BoundingBox reach;  // the piece's box grown by the resolution: what it may touch
 };
 
-// Works on half coordinates, whose differences cannot overflow: a box across most of the double
-// range would otherwise have an infinite width and no cells.
+// Stores only the occupied cells, as runs of a list of (cell key, item) sorted by key, so the
+// cells can be as small as the pieces: a boundary puts its n pieces into a band of the box, and
+// cells sized from the box's area would hold about sqrt(n) pieces each. The cell side starts at
+// the median size of the pieces' boxes and doubles until the cells that all boxes cover together
+// stay within a small multiple of the number of pieces, so a few long pieces cannot multiply the
+// work. Works on half coordinates, whose differences cannot overflow: a box across most of the
+// double range would otherwise have an infinite width and no cells.
 class PieceGrid {
  public:
-  PieceGrid(const BoundingBox& box, std::size_t count) : box_(box) {
-    const double w = 0.5 * box.max.x - 0.5 * box.min.x;
-    const double h = 0.5 * box.max.y - 0.5 * box.min.y;
-    const double n = std::max<double>(1.0, static_cast<double>(count));
-    double columns = 1.0;
-    if (w > 0.0 && h > 0.0) {
-      columns = std::sqrt(n * (w / h));
-    } else if (w > 0.0) {
-      columns = n;
+  using Key = std::uint64_t;
+  struct Cell {
+    Key key;
+    std::uint32_t begin;
+    std::uint32_t end;
+  };
+
+  PieceGrid(const BoundingBox& box, const std::vector<BoundingBox>& reaches) : box_(box) {
+    choose_cell_size(reaches);
+    std::vector<std::pair<Key, std::uint32_t>> entries;
+    for (std::size_t i = 0; i < reaches.size(); ++i) {
+      const auto item = static_cast<std::uint32_t>(i);
+      for_each_key(reaches[i], [&](Key key) { entries.emplace_back(key, item); });
     }
-    columns_ = static_cast<int>(std::clamp(std::ceil(columns), 1.0, double{kMaxGridSide}));
-    rows_ = static_cast<int>(std::clamp(std::ceil(n / columns_), 1.0, double{kMaxGridSide}));
-    if (h == 0.0) rows_ = 1;
-    cell_width_ = w > 0.0 ? w / columns_ : 1.0;
-    cell_height_ = h > 0.0 ? h / rows_ : 1.0;
-    cells_.resize(static_cast<std::size_t>(columns_) * static_cast<std::size_t>(rows_));
+    std::sort(entries.begin(), entries.end());
+    items_.reserve(entries.size());
+    for (const auto& [key, item] : entries) {
+      if (cells_.empty() || cells_.back().key != key) {
+        const auto at = static_cast<std::uint32_t>(items_.size());
+        cells_.push_back({key, at, at});
+      }
+      items_.push_back(item);
+      ++cells_.back().end;
+    }
+    cell_at_.reserve(cells_.size());
+    for (std::size_t c = 0; c < cells_.size(); ++c) cell_at_.emplace(cells_[c].key, c);
+  }
+
+  // Calls f with the items of each occupied cell that b covers.
+  template <class F>
+  void for_each_cell(const BoundingBox& b, const F& f) const {
+    for_each_key(b, [&](Key key) {
+      const auto found = cell_at_.find(key);
+      if (found != cell_at_.end()) f(cells_[found->second]);
+    });
+  }
+
+  [[nodiscard]] Key cell_of(Point p) const { return key(column_of(p.x), row_of(p.y)); }
+  [[nodiscard]] const std::vector<Cell>& cells() const { return cells_; }
+  [[nodiscard]] std::uint32_t item(std::uint32_t at) const { return items_[at]; }
+
+ private:
+  // Bounds the key to 48 bits and the conversion of an offset to a cell number to int.
+  static constexpr double kMaxGridSide = 16777216.0;
+  // The cells the boxes cover together, in pieces: more than this and the cells grow.
+  static constexpr double kCoverPerPiece = 8.0;
+
+  void choose_cell_size(const std::vector<BoundingBox>& reaches) {
+    const double w = 0.5 * box_.max.x - 0.5 * box_.min.x;
+    const double h = 0.5 * box_.max.y - 0.5 * box_.min.y;
+    const double extent = std::max(w, h);
+    if (!(extent > 0.0) || reaches.empty()) return;
+    std::vector<double> sizes;
+    sizes.reserve(reaches.size());
+    for (const BoundingBox& b : reaches) {
+      sizes.push_back(std::max(0.5 * b.max.x - 0.5 * b.min.x, 0.5 * b.max.y - 0.5 * b.min.y));
+    }
+    const auto middle = sizes.begin() + static_cast<std::ptrdiff_t>(sizes.size() / 2);
+    std::nth_element(sizes.begin(), middle, sizes.end());
+    const double smallest = extent / kMaxGridSide;
+    cell_size_ = std::min(extent, std::max(*middle, smallest));
+    const double budget = kCoverPerPiece * static_cast<double>(reaches.size()) + 64.0;
+    while (cell_size_ < extent && covered_cells(reaches) > budget) {
+      cell_size_ = std::min(extent, 2.0 * cell_size_);
+    }
+    set_counts();
+  }
+
+  void set_counts() {
+    const double w = 0.5 * box_.max.x - 0.5 * box_.min.x;
+    const double h = 0.5 * box_.max.y - 0.5 * box_.min.y;
+    columns_ = static_cast<int>(std::clamp(std::ceil(w / cell_size_), 1.0, kMaxGridSide));
+    rows_ = static_cast<int>(std::clamp(std::ceil(h / cell_size_), 1.0, kMaxGridSide));
+  }
+
+  [[nodiscard]] double covered_cells(const std::vector<BoundingBox>& reaches) {
+    set_counts();
+    double total = 0.0;
+    for (const BoundingBox& b : reaches) {
+      total += static_cast<double>(column_of(b.max.x) - column_of(b.min.x) + 1) *
+               static_cast<double>(row_of(b.max.y) - row_of(b.min.y) + 1);
+    }
+    return total;
   }
 
   template <class F>
-  void for_each_cell(const BoundingBox& b, const F& f) const {
+  void for_each_key(const BoundingBox& b, const F& f) const {
     for (int row = row_of(b.min.y); row <= row_of(b.max.y); ++row) {
       for (int column = column_of(b.min.x); column <= column_of(b.max.x); ++column) {
-        f(index(column, row));
+        f(key(column, row));
       }
     }
   }
 
-  void insert(std::uint32_t item, const BoundingBox& b) {
-    for_each_cell(b, [&](std::size_t cell) { cells_[cell].push_back(item); });
-  }
-
-  [[nodiscard]] std::size_t cell_of(Point p) const { return index(column_of(p.x), row_of(p.y)); }
-  [[nodiscard]] const std::vector<std::vector<std::uint32_t>>& cells() const { return cells_; }
-
- private:
   // Clamped before the conversion: the boxes grown by the resolution reach past the grid, by
   // many cells in a thin domain, and a value outside int has no conversion.
   [[nodiscard]] int column_of(double x) const {
-    return cell(0.5 * x - 0.5 * box_.min.x, cell_width_, columns_);
+    return cell(0.5 * x - 0.5 * box_.min.x, cell_size_, columns_);
   }
   [[nodiscard]] int row_of(double y) const {
-    return cell(0.5 * y - 0.5 * box_.min.y, cell_height_, rows_);
+    return cell(0.5 * y - 0.5 * box_.min.y, cell_size_, rows_);
   }
   [[nodiscard]] static int cell(double offset, double size, int count) {
     return static_cast<int>(std::clamp(offset / size, 0.0, static_cast<double>(count - 1)));
   }
-  [[nodiscard]] std::size_t index(int column, int row) const {
-    return static_cast<std::size_t>(row) * static_cast<std::size_t>(columns_) +
-           static_cast<std::size_t>(column);
+  [[nodiscard]] Key key(int column, int row) const {
+    return static_cast<Key>(row) * static_cast<Key>(columns_) + static_cast<Key>(column);
   }
 
   BoundingBox box_;
+  double cell_size_ = 1.0;
   int columns_ = 1;
   int rows_ = 1;
-  double cell_width_ = 1.0;
-  double cell_height_ = 1.0;
-  std::vector<std::vector<std::uint32_t>> cells_;
+  std::vector<Cell> cells_;                       // occupied cells, by key
+  std::vector<std::uint32_t> items_;              // the items of each cell, in a run
+  std::unordered_map<Key, std::size_t> cell_at_;  // occupied cell of each key
 };
 
 // A point where two pieces are allowed to meet: a vertex of both edges, or (vertex kInvalid) the
@@ -175,11 +240,8 @@ class Checker {
         resolution_(resolution),
         out_(out),
         items_(collect(geometry, resolution)),
-        grid_(bounds(domain, geometry), items_.size()),
+        grid_(bounds(domain, geometry), reaches(items_)),
         incident_(domain.vertices.size()) {
-    for (std::size_t i = 0; i < items_.size(); ++i) {
-      grid_.insert(static_cast<std::uint32_t>(i), items_[i].reach);
-    }
     for (EdgeId e = 0; e < domain.edges.size(); ++e) {
       if (!geometry[e]) continue;
       incident_[domain.edges[e].first].push_back(e);
@@ -190,11 +252,10 @@ class Checker {
   void run() {
     find_vertices_on_edges();
     find_tangent_edges();
-    const auto& cells = grid_.cells();
-    for (std::size_t c = 0; c < cells.size(); ++c) {
-      for (std::size_t i = 0; i < cells[c].size(); ++i) {
-        for (std::size_t j = i + 1; j < cells[c].size(); ++j) {
-          compare(c, items_[cells[c][i]], items_[cells[c][j]]);
+    for (const PieceGrid::Cell& cell : grid_.cells()) {
+      for (std::uint32_t i = cell.begin; i < cell.end; ++i) {
+        for (std::uint32_t j = i + 1; j < cell.end; ++j) {
+          compare(cell.key, items_[grid_.item(i)], items_[grid_.item(j)]);
         }
       }
     }
@@ -215,6 +276,13 @@ class Checker {
       }
     }
     return items;
+  }
+
+  static std::vector<BoundingBox> reaches(const std::vector<Item>& items) {
+    std::vector<BoundingBox> result;
+    result.reserve(items.size());
+    for (const Item& item : items) result.push_back(item.reach);
+    return result;
   }
 
   static BoundingBox bounds(const Domain& domain,
@@ -238,9 +306,9 @@ class Checker {
       if (!std::isfinite(p.x) || !std::isfinite(p.y)) continue;
       const BoundingBox near{{p.x - resolution_, p.y - resolution_},
                              {p.x + resolution_, p.y + resolution_}};
-      grid_.for_each_cell(near, [&](std::size_t cell) {
-        for (const std::uint32_t index : grid_.cells()[cell]) {
-          const Item& item = items_[index];
+      grid_.for_each_cell(near, [&](const PieceGrid::Cell& cell) {
+        for (std::uint32_t at = cell.begin; at < cell.end; ++at) {
+          const Item& item = items_[grid_.item(at)];
           const Piece& piece = *item.piece;
           const DomainEdge& e = domain_.edges[piece.edge];
           if (v == e.first || v == e.second || found.count({v, piece.edge}) != 0) continue;
@@ -291,7 +359,7 @@ class Checker {
     for (const EdgeId other : incident_[v]) settled_.insert(std::minmax(other, edge));
   }
 
-  void compare(std::size_t cell, const Item& a, const Item& b) {
+  void compare(PieceGrid::Key cell, const Item& a, const Item& b) {
     const BoundingBox& ba = a.reach;
     const BoundingBox& bb = b.reach;
     if (!boxes_overlap(ba, bb)) return;
