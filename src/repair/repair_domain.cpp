@@ -1,11 +1,14 @@
 // Merging uses a hash of the exact coordinates (with -0 folded into +0). Vertices on straight
-// edges are found through a uniform grid of vertex buckets over the domain's box: each edge
-// visits the cells its bounding box covers, so the work stays near-linear for domains whose edges
-// are short next to the domain, which is the common case.
+// edges are found through a sparse grid of vertex buckets with cells about as large as the edges:
+// each edge visits the cells its bounding box covers, so the work stays near-linear both for
+// vertices spread over the area and for a boundary of a million edges.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <sstream>
 #include <unordered_map>
+#include <utility>
+#include <vector>
 
 #include "planemesh/predicates.hpp"
 #include "planemesh/repair.hpp"
@@ -37,10 +40,13 @@ void merge_coincident_vertices(RepairResult& r) {
   std::unordered_map<std::pair<double, double>, VertexId, CoordinateHash> first_at;
   const std::vector<DomainVertex> input = std::move(r.domain.vertices);
   const auto count = static_cast<VertexId>(input.size());
+  first_at.reserve(count);
   r.domain.vertices.clear();
+  r.domain.vertices.reserve(count);
   r.vertex_of.resize(count);
   std::vector<bool> merged(count, false);
   std::vector<VertexId>& input_of = r.input_vertex;
+  input_of.reserve(count);
   for (VertexId v = 0; v < count; ++v) {
     const Point& p = input[v].position;
     const auto new_id = static_cast<VertexId>(r.domain.vertices.size());
@@ -61,11 +67,14 @@ void merge_coincident_vertices(RepairResult& r) {
   }
   std::vector<DomainEdge> kept;
   std::vector<EdgeId> source;
+  kept.reserve(r.domain.edges.size());
+  source.reserve(r.domain.edges.size());
   struct StraightEdge {
     EdgeId edge;
     bool remapped;
   };
   std::unordered_map<std::uint64_t, StraightEdge> straight_between;
+  straight_between.reserve(r.domain.edges.size());
   for (EdgeId e = 0; e < r.domain.edges.size(); ++e) {
     DomainEdge edge = r.domain.edges[e];
     if (edge.first < count && edge.second < count) {
@@ -101,8 +110,25 @@ void merge_coincident_vertices(RepairResult& r) {
   r.source_edge = std::move(source);
 }
 
+// The straight edges that have a line to test against: finite, distinct ends. An edge with a
+// non-finite end has none (the predicates need finite coordinates, the grid a finite box);
+// validate() reports its vertex.
+bool is_testable_straight_edge(const Domain& domain, const DomainEdge& edge) {
+  const auto count = domain.vertices.size();
+  return std::holds_alternative<StraightShape>(edge.shape) && edge.first < count &&
+         edge.second < count && edge.first != edge.second &&
+         is_finite(domain.vertices[edge.first].position) &&
+         is_finite(domain.vertices[edge.second].position);
+}
+
+// Stores only the occupied cells, as runs of the vertices sorted by cell key. The cell side
+// starts at the median extent of the straight edges, so a boundary's vertices spread over many
+// cells, and doubles until the cells the edges' boxes cover together stay within a small multiple
+// of the number of edges and vertices, so a few long edges cannot multiply the work.
 class VertexGrid {
  public:
+  using Key = std::uint64_t;
+
   explicit VertexGrid(const Domain& domain) {
     bool any = false;
     for (const auto& v : domain.vertices) {
@@ -112,45 +138,112 @@ class VertexGrid {
       box_.min = {std::min(box_.min.x, v.position.x), std::min(box_.min.y, v.position.y)};
       box_.max = {std::max(box_.max.x, v.position.x), std::max(box_.max.y, v.position.y)};
     }
-    const double n = std::max<double>(1.0, static_cast<double>(domain.vertices.size()));
-    side_ = static_cast<int>(std::clamp(std::sqrt(n), 1.0, 2048.0));
-    cells_.resize(static_cast<std::size_t>(side_) * side_);
+    choose_cell_size(domain);
+    std::vector<std::pair<Key, VertexId>> entries;
+    entries.reserve(domain.vertices.size());
     for (VertexId v = 0; v < domain.vertices.size(); ++v) {
       const Point& p = domain.vertices[v].position;
-      if (!is_finite(p)) continue;
-      cells_[cell_index(column(p.x), row(p.y))].push_back(v);
+      if (is_finite(p)) entries.emplace_back(key(column(p.x), row(p.y)), v);
+    }
+    std::sort(entries.begin(), entries.end());
+    vertices_.reserve(entries.size());
+    for (const auto& [cell, v] : entries) {
+      const auto at = static_cast<std::uint32_t>(vertices_.size());
+      ++cell_at_.try_emplace(cell, at, at).first->second.second;
+      vertices_.push_back(v);
     }
   }
 
   template <typename Visit>
   void visit_box(const Point& a, const Point& b, Visit&& visit) const {
+    for_each_key(a, b, [&](Key cell) {
+      const auto found = cell_at_.find(cell);
+      if (found == cell_at_.end()) return;
+      for (std::uint32_t at = found->second.first; at < found->second.second; ++at) {
+        visit(vertices_[at]);
+      }
+    });
+  }
+
+ private:
+  // Bounds the key to 48 bits and the conversion of an offset to a cell number to int.
+  static constexpr double kMaxGridSide = 16777216.0;
+  // The cells the edges' boxes cover together, in edges and vertices: more and the cells grow.
+  static constexpr double kCoverPerItem = 8.0;
+
+  void choose_cell_size(const Domain& domain) {
+    const double extent = std::max(half_width(), half_height());
+    if (!(extent > 0.0)) return;
+    std::vector<double> sizes;
+    for (const DomainEdge& edge : domain.edges) {
+      if (!is_testable_straight_edge(domain, edge)) continue;
+      const Point& a = domain.vertices[edge.first].position;
+      const Point& b = domain.vertices[edge.second].position;
+      sizes.push_back(std::max(std::abs(0.5 * a.x - 0.5 * b.x), std::abs(0.5 * a.y - 0.5 * b.y)));
+    }
+    cell_size_ = extent;
+    if (!sizes.empty()) {
+      const auto middle = sizes.begin() + static_cast<std::ptrdiff_t>(sizes.size() / 2);
+      std::nth_element(sizes.begin(), middle, sizes.end());
+      cell_size_ = std::min(extent, std::max(*middle, extent / kMaxGridSide));
+    }
+    const double budget =
+        kCoverPerItem * static_cast<double>(sizes.size() + domain.vertices.size()) + 64.0;
+    while (cell_size_ < extent && covered_cells(domain) > budget) {
+      cell_size_ = std::min(extent, 2.0 * cell_size_);
+    }
+    set_counts();
+  }
+
+  void set_counts() {
+    columns_ =
+        static_cast<int>(std::clamp(std::ceil(half_width() / cell_size_), 1.0, kMaxGridSide));
+    rows_ = static_cast<int>(std::clamp(std::ceil(half_height() / cell_size_), 1.0, kMaxGridSide));
+  }
+
+  [[nodiscard]] double covered_cells(const Domain& domain) {
+    set_counts();
+    double total = 0.0;
+    for (const DomainEdge& edge : domain.edges) {
+      if (!is_testable_straight_edge(domain, edge)) continue;
+      const Point& a = domain.vertices[edge.first].position;
+      const Point& b = domain.vertices[edge.second].position;
+      total += static_cast<double>(std::abs(column(a.x) - column(b.x)) + 1) *
+               static_cast<double>(std::abs(row(a.y) - row(b.y)) + 1);
+    }
+    return total;
+  }
+
+  template <typename F>
+  void for_each_key(const Point& a, const Point& b, const F& f) const {
     const int c0 = column(std::min(a.x, b.x));
     const int c1 = column(std::max(a.x, b.x));
     const int r0 = row(std::min(a.y, b.y));
     const int r1 = row(std::max(a.y, b.y));
     for (int r = r0; r <= r1; ++r) {
-      for (int c = c0; c <= c1; ++c) {
-        for (const VertexId v : cells_[cell_index(c, r)]) visit(v);
-      }
+      for (int c = c0; c <= c1; ++c) f(key(c, r));
     }
   }
 
- private:
-  int column(double x) const { return bucket(x, box_.min.x, box_.max.x); }
-  int row(double y) const { return bucket(y, box_.min.y, box_.max.y); }
   // Halved before subtracting: a box across most of the double range has an infinite width,
   // and infinity over infinity is no cell.
-  int bucket(double value, double low, double high) const {
-    const double half_extent = 0.5 * high - 0.5 * low;
-    if (!(half_extent > 0)) return 0;
-    const double f = (0.5 * value - 0.5 * low) / half_extent * side_;
-    return static_cast<int>(std::clamp(f, 0.0, static_cast<double>(side_ - 1)));
+  [[nodiscard]] double half_width() const { return 0.5 * box_.max.x - 0.5 * box_.min.x; }
+  [[nodiscard]] double half_height() const { return 0.5 * box_.max.y - 0.5 * box_.min.y; }
+  [[nodiscard]] int column(double x) const { return bucket(0.5 * x - 0.5 * box_.min.x, columns_); }
+  [[nodiscard]] int row(double y) const { return bucket(0.5 * y - 0.5 * box_.min.y, rows_); }
+  [[nodiscard]] int bucket(double offset, int count) const {
+    return static_cast<int>(std::clamp(offset / cell_size_, 0.0, static_cast<double>(count - 1)));
   }
-  std::size_t cell_index(int c, int r) const { return static_cast<std::size_t>(r) * side_ + c; }
+  [[nodiscard]] Key key(int c, int r) const {
+    return static_cast<Key>(r) * static_cast<Key>(columns_) + static_cast<Key>(c);
+  }
 
   BoundingBox box_{};
-  int side_ = 1;
-  std::vector<std::vector<VertexId>> cells_;
+  double cell_size_ = 1.0;
+  int columns_ = 1;
+  int rows_ = 1;
+  std::vector<VertexId> vertices_;  // the vertices of each occupied cell, in a run
+  std::unordered_map<Key, std::pair<std::uint32_t, std::uint32_t>> cell_at_;  // run of each cell
 };
 
 // Orders points of the line a -> b from a towards b by the coordinate in which a and b differ,
@@ -165,16 +258,12 @@ void split_edges_at_vertices_on_them(RepairResult& r) {
   const VertexGrid grid(domain);
   std::vector<DomainEdge> edges;
   std::vector<EdgeId> source;
+  edges.reserve(domain.edges.size());
+  source.reserve(domain.edges.size());
   for (EdgeId e = 0; e < domain.edges.size(); ++e) {
     const DomainEdge& edge = domain.edges[e];
     std::vector<VertexId> inside;
-    const auto count = domain.vertices.size();
-    // An edge with a non-finite end has no line to test against (the predicates need finite
-    // coordinates, the grid a finite box); validate() reports its vertex.
-    if (std::holds_alternative<StraightShape>(edge.shape) && edge.first < count &&
-        edge.second < count && edge.first != edge.second &&
-        is_finite(domain.vertices[edge.first].position) &&
-        is_finite(domain.vertices[edge.second].position)) {
+    if (is_testable_straight_edge(domain, edge)) {
       const Point& a = domain.vertices[edge.first].position;
       const Point& b = domain.vertices[edge.second].position;
       grid.visit_box(a, b, [&](VertexId v) {
