@@ -332,6 +332,31 @@ TEST(Validate, VertexOnStraightEdge) {
   EXPECT_EQ(report.error_count(), 1u) << all_messages(report);  // no crossing besides
 }
 
+// One long edge among many short ones coarsens the grid that finds nearby pieces: the crossings
+// and the vertex on it must still all be found.
+TEST(Validate, LongEdgeAcrossAFineBoundary) {
+  Domain d;
+  constexpr int kSides = 4096;
+  for (int i = 0; i < kSides; ++i) {
+    const double a = 2 * std::numbers::pi * i / kSides;
+    d.add_vertex({std::cos(a), std::sin(a)});
+  }
+  for (VertexId v = 0; v < kSides; ++v) d.add_edge(v, (v + 1) % kSides);
+  const VertexId from = d.add_vertex({-3, 0.5});
+  const VertexId to = d.add_vertex({3, 0.5});
+  const EdgeId chord = d.add_edge(from, to, StraightShape{}, FilledSide::kBoth);
+  d.add_vertex({0.25, 0.5});  // on the chord, inside the circle
+  const DomainReport report = validate(d);
+  const auto crossings = of_kind(report, ViolationKind::kEdgeCrossing);
+  ASSERT_EQ(crossings.size(), 2u) << all_messages(report);
+  for (const Violation* v : crossings) {
+    EXPECT_NE(std::find(v->edges.begin(), v->edges.end(), chord), v->edges.end()) << v->message;
+  }
+  const Violation on = only(report, ViolationKind::kVertexOnEdge);
+  EXPECT_EQ(on.vertices, (std::vector<VertexId>{kSides + 2}));
+  EXPECT_EQ(on.edges, (std::vector<EdgeId>{chord}));
+}
+
 TEST(Validate, VertexOnCurvedEdge) {
   Domain d = square();
   d.edges[2].shape = CircularArcShape{-0.5};  // through (2, 3)
