@@ -68,6 +68,29 @@ void for_each_point(const Domain& domain, Visit visit) {
   for (const Region& r : domain.regions) visit(r.seed);
 }
 
+// The domain with every position mapped by `point` and every length by `length`, areas by it
+// twice: vertices, arc centres and semi-axes, spline control points, region seeds and area
+// bounds. A bulge is the tangent of a quarter of the swept angle: a similarity keeps it.
+template <class MapPoint, class MapLength>
+Domain mapped(const Domain& domain, MapPoint point, MapLength length) {
+  Domain out = domain;
+  for (DomainVertex& v : out.vertices) v.position = point(v.position);
+  for (DomainEdge& e : out.edges) {
+    if (auto* ellipse = std::get_if<EllipticArcShape>(&e.shape)) {
+      ellipse->center = point(ellipse->center);
+      ellipse->semi_axis_a = length(ellipse->semi_axis_a);
+      ellipse->semi_axis_b = length(ellipse->semi_axis_b);
+    } else if (auto* spline = std::get_if<BSplineShape>(&e.shape)) {
+      for (Point& p : spline->control_points) p = point(p);
+    }
+  }
+  for (Region& r : out.regions) {
+    r.seed = point(r.seed);
+    if (r.max_area) r.max_area = length(length(*r.max_area));
+  }
+  return out;
+}
+
 bool same_face(const Face& a, const Face& b) {
   return a.id == b.id && a.bounded == b.bounded && a.filled == b.filled && a.loops == b.loops &&
          a.isolated_vertices == b.isolated_vertices && a.seeds == b.seeds && a.region == b.region;
@@ -119,44 +142,20 @@ std::optional<Domain> scaled_exactly(const Domain& domain, int exponent) {
     exact = exact && std::ldexp(scaled, -exponent) == value;
     return scaled;
   };
-  const auto scale_point = [&](Point& p) { p = {scale(p.x), scale(p.y)}; };
-  Domain out = domain;
-  for (DomainVertex& v : out.vertices) scale_point(v.position);
-  for (DomainEdge& e : out.edges) {
-    if (auto* ellipse = std::get_if<EllipticArcShape>(&e.shape)) {
-      scale_point(ellipse->center);
-      ellipse->semi_axis_a = scale(ellipse->semi_axis_a);
-      ellipse->semi_axis_b = scale(ellipse->semi_axis_b);
-    } else if (auto* spline = std::get_if<BSplineShape>(&e.shape)) {
-      for (Point& p : spline->control_points) scale_point(p);
-    }
-  }
-  for (Region& r : out.regions) {
-    scale_point(r.seed);
-    if (r.max_area) r.max_area = scale(scale(*r.max_area));
-  }
+  Domain out = mapped(
+      domain,
+      [&](Point p) {
+        return Point{scale(p.x), scale(p.y)};
+      },
+      scale);
   if (!exact) return std::nullopt;
   return out;
 }
 
 Domain to_local(const Domain& domain, const LocalFrame& frame) {
-  Domain local = domain;
-  for (DomainVertex& v : local.vertices) v.position = frame.to_local(v.position);
-  for (DomainEdge& e : local.edges) {
-    // A bulge is the tangent of a quarter of the swept angle: a similarity keeps it.
-    if (auto* ellipse = std::get_if<EllipticArcShape>(&e.shape)) {
-      ellipse->center = frame.to_local(ellipse->center);
-      ellipse->semi_axis_a = frame.length_to_local(ellipse->semi_axis_a);
-      ellipse->semi_axis_b = frame.length_to_local(ellipse->semi_axis_b);
-    } else if (auto* spline = std::get_if<BSplineShape>(&e.shape)) {
-      for (Point& p : spline->control_points) p = frame.to_local(p);
-    }
-  }
-  for (Region& r : local.regions) {
-    r.seed = frame.to_local(r.seed);
-    if (r.max_area) r.max_area = frame.area_to_local(*r.max_area);
-  }
-  return local;
+  return mapped(
+      domain, [&](Point p) { return frame.to_local(p); },
+      [&](double length) { return frame.length_to_local(length); });
 }
 
 MeshOptions to_local(const MeshOptions& options, const LocalFrame& frame) {
