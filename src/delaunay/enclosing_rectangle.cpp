@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "delaunay/lawson.hpp"
+
 namespace planemesh {
 
 namespace {
@@ -83,27 +85,6 @@ void remove_corner(Triangulation& mesh, VertexId c, std::vector<HalfEdge>& to_le
   }
 }
 
-void legalize(Triangulation& mesh, std::vector<HalfEdge>& stack) {
-  while (!stack.empty()) {
-    const HalfEdge h = stack.back();
-    stack.pop_back();
-    const TriangleId t = triangle_of(h);
-    if (!mesh.is_live(t)) continue;
-    const HalfEdge g = mesh.twin(h);
-    if (g == kInvalid || mesh.is_constrained(h)) continue;
-    if (mesh.in_circumcircle(t, mesh.point(mesh.apex(g))) != Sign::kPositive) continue;
-    const TriangleId u = triangle_of(g);
-    const int k = local_of(h);
-    const int ku = local_of(g);
-    mesh.flip(h);
-    // t = (a, b, d) and u = (d, c, a); their outer edges are the ones to check again.
-    stack.push_back(half_edge(t, k));
-    stack.push_back(half_edge(t, prev_index(k)));
-    stack.push_back(half_edge(u, ku));
-    stack.push_back(half_edge(u, prev_index(ku)));
-  }
-}
-
 }  // namespace
 
 VertexId add_enclosing_rectangle(Triangulation& mesh, const BoundingBox& box) {
@@ -134,7 +115,7 @@ void remove_enclosing_rectangle(Triangulation& mesh, VertexId first_corner) {
     if (mesh.vertex_triangle(c) == kInvalid) continue;  // every triangle around it is gone
     remove_corner(mesh, c, to_legalize);
   }
-  legalize(mesh, to_legalize);
+  restore_delaunay(mesh, to_legalize);
   mesh.rebuild_vertex_triangles();
   mesh.truncate_vertices(first_corner);
 }

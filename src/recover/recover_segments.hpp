@@ -25,10 +25,4 @@ RecoveryStats recover_segments(Triangulation& mesh, std::vector<ConstraintSegmen
                                const CurvePointFunction& curve_point,
                                const RecoveryOptions& options, StageMonitor* monitor = nullptr);
 
-// Flips every unconstrained edge that fails the incircle test, starting from the half-edges in
-// `stack`, until all edges reachable that way are locally Delaunay. Returns the number of flips.
-// Lawson flips terminate (each raises the triangulation's lifted surface), after at most one
-// flip per pair of vertices; more is Error(kInternal).
-std::uint64_t restore_delaunay(Triangulation& mesh, std::vector<HalfEdge>& stack);
-
 }  // namespace planemesh
