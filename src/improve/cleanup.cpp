@@ -162,7 +162,8 @@ class DenseSplitter {
       const VertexId a = ring_.vertices[i];
       const VertexId b = ring_.vertices[best];
       if (context_.degree[a] > context_.degree[b] ||
-          (context_.degree[a] == context_.degree[b] && a < b)) {
+          (context_.degree[a] == context_.degree[b] &&
+           context_.input_id(a) < context_.input_id(b))) {
         best = i;
       }
     }
@@ -351,7 +352,9 @@ std::size_t remove_sparse_nodes(Context& context) {
   // The candidates are fixed first: a deletion lowers its neighbours' degrees, and letting that
   // cascade within one sweep would thin out whole areas.
   std::vector<VertexId> sparse;
-  for (VertexId v = 0; v < context.mesh.vertex_count(); ++v) {
+  const auto count = static_cast<VertexId>(context.mesh.vertex_count());
+  for (VertexId i = 0; i < count; ++i) {
+    const VertexId v = context.vertex_of_input_id(i);
     if (context.movable(v) && context.degree[v] <= 4) sparse.push_back(v);
   }
   std::size_t removed = 0;
@@ -369,7 +372,8 @@ std::size_t split_dense_nodes(Context& context) {
   std::size_t inserted = 0;
   // Nodes inserted by this sweep are not visited by it.
   const auto count = static_cast<VertexId>(context.mesh.vertex_count());
-  for (VertexId v = 0; v < count; ++v) {
+  for (VertexId i = 0; i < count; ++i) {
+    const VertexId v = context.vertex_of_input_id(i);
     if (context.movable(v) && context.degree[v] >= 8) splitter.relieve(v, inserted);
   }
   return inserted;

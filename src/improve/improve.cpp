@@ -85,8 +85,6 @@ void Context::add_vertex_slot() {
     segment_to.push_back(kInvalid);
   }
   const auto v = static_cast<VertexId>(mesh.vertex_count() - 1);
-  place.push_back(static_cast<std::uint32_t>(sweep.size()));
-  sweep.push_back(v);
   // The star index has no entry for the new node: a walk collects its star.
   if (stars_current) {
     star_changed.push_back(0);
@@ -198,10 +196,31 @@ void mark_boundary_and_count_degrees(Context& context) {
   }
 }
 
-void order_sweep(Context& context) {
-  context.sweep = insertion_order(context.mesh.points(), InsertionOrder::kHilbert, 0);
-  context.place.resize(context.sweep.size());
-  for (std::uint32_t i = 0; i < context.sweep.size(); ++i) context.place[context.sweep[i]] = i;
+// The vertex references of `boundary` beside its mesh, after mesh.renumber_vertices(new_id).
+void rename_vertices(BoundaryTriangulation& boundary, std::span<const VertexId> new_id) {
+  for (ConstraintSegment& s : boundary.segments) {
+    s.a = new_id[s.a];
+    s.b = new_id[s.b];
+  }
+  for (DuplicatePoint& d : boundary.merged) {
+    d.vertex = new_id[d.vertex];
+    d.kept = new_id[d.kept];
+  }
+}
+
+// Gives the vertices the ids of their order along a Hilbert curve over their positions: fills
+// old_id (the old id of each vertex) and new_id (the inverse). Smoothing sweeps the nodes in id
+// order and reads all the neighbours of each node: in this order they lie close to it in
+// memory, mostly in cache, where in the refinement's insertion order nearly every neighbour's
+// coordinates came from main memory. The nodes the clean-up inserts follow in the order of
+// their insertion.
+void order_spatially(BoundaryTriangulation& boundary, std::vector<VertexId>& old_id,
+                     std::vector<VertexId>& new_id) {
+  old_id = insertion_order(boundary.mesh.points(), InsertionOrder::kHilbert, 0);
+  new_id.resize(old_id.size());
+  for (std::size_t i = 0; i < old_id.size(); ++i) new_id[old_id[i]] = static_cast<VertexId>(i);
+  boundary.mesh.renumber_vertices(new_id);
+  rename_vertices(boundary, new_id);
 }
 
 void index_segments(Context& context) {
@@ -326,28 +345,24 @@ PassReport run_pass(Context& context, SmoothingMethod smoothing, PassProgress& p
   return report;
 }
 
-// Gives the deleted nodes' ids to nobody: the kept vertices keep their order and close ranks.
-void compact(Context& context, BoundaryTriangulation& boundary) {
-  if (context.removed.empty()) return;
+// Gives the vertices back their ids from before order_spatially and the deleted nodes' ids to
+// nobody: the kept vertices keep their order and close ranks, the inserted ones follow.
+void restore_ids(Context& context, BoundaryTriangulation& boundary) {
   Triangulation& mesh = context.mesh;
   const std::size_t count = mesh.vertex_count();
   std::vector<std::uint8_t> gone(count, 0);
   for (const VertexId v : context.removed) gone[v] = 1;
-  std::vector<VertexId> new_id(count);
+  std::vector<VertexId> final_id(count);
   VertexId next_kept = 0;
   auto next_gone = static_cast<VertexId>(count - context.removed.size());
   const VertexId kept = next_gone;
-  for (VertexId v = 0; v < count; ++v) new_id[v] = gone[v] ? next_gone++ : next_kept++;
-  mesh.renumber_vertices(new_id);
+  for (VertexId i = 0; i < count; ++i) {
+    const VertexId v = context.vertex_of_input_id(i);
+    final_id[v] = gone[v] ? next_gone++ : next_kept++;
+  }
+  mesh.renumber_vertices(final_id);
   mesh.truncate_vertices(kept);
-  for (ConstraintSegment& s : boundary.segments) {
-    s.a = new_id[s.a];
-    s.b = new_id[s.b];
-  }
-  for (DuplicatePoint& d : boundary.merged) {
-    d.vertex = new_id[d.vertex];
-    d.kept = new_id[d.kept];
-  }
+  rename_vertices(boundary, final_id);
 }
 
 }  // namespace
@@ -356,9 +371,13 @@ ImproveStats improve_mesh(BoundaryTriangulation& boundary, const Domain& domain,
                           const ImproveOptions& options, StageMonitor* monitor) {
   check_options(options);
   const auto start = Clock::now();
+  std::vector<VertexId> old_id;
+  std::vector<VertexId> new_id;
+  order_spatially(boundary, old_id, new_id);
   Context context{boundary.mesh, boundary.segments, domain, options};
+  context.old_id = old_id;
+  context.new_id = new_id;
   mark_boundary_and_count_degrees(context);
-  order_sweep(context);
   index_segments(context);
 
   ImproveStats stats;
@@ -387,7 +406,7 @@ ImproveStats improve_mesh(BoundaryTriangulation& boundary, const Domain& domain,
     }
     previous_mean = report.mean_alpha;
   }
-  compact(context, boundary);
+  restore_ids(context, boundary);
   stats.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return stats;
 }

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "planemesh/improve.hpp"
+#include "planemesh/large_array.hpp"
 #include "planemesh/quality.hpp"
 
 namespace planemesh::improve {
@@ -59,17 +60,19 @@ inline constexpr double kAboveEveryAngle = 1.0;
 
 // The triangles around every vertex as the pairs (q, r) that make (v, q, r) counter-clockwise,
 // in no particular order: what smoothing reads for each node, gathered in one sweep over the
-// triangles rather than by a walk around each node. The stars lie in the order of the sweep
-// (Context::sweep): of(i) is the star of vertex sweep[i]. Valid until the connectivity changes.
+// triangles rather than by a walk around each node; of(v) is the star of vertex v. Valid until
+// the connectivity changes.
 struct StarIndex {
   using Pair = std::array<VertexId, 2>;
-  std::vector<std::uint32_t> offset;  // per place in the sweep, then the end
-  std::vector<Pair> pairs;
-  std::vector<std::uint32_t> cursor;  // scratch of build
+  // Three pairs per triangle, tens of megabytes: in huge pages, since a fault per 4 KiB page
+  // costs more than the sweep that fills it.
+  LargeArray<std::uint32_t> offset;  // per vertex, then the end
+  LargeArray<Pair> pairs;
+  LargeArray<std::uint32_t> cursor;  // scratch of build
 
-  void build(const Triangulation& mesh, std::span<const std::uint32_t> place);
-  [[nodiscard]] std::span<const Pair> of(std::uint32_t i) const {
-    return {pairs.data() + offset[i], pairs.data() + offset[i + 1]};
+  void build(const Triangulation& mesh);
+  [[nodiscard]] std::span<const Pair> of(VertexId v) const {
+    return {pairs.data() + offset[v], pairs.data() + offset[v + 1]};
   }
 };
 
@@ -98,14 +101,13 @@ struct Context {
   // kVertexBoundary. Such vertices are never moved (but by sliding) nor deleted.
   std::vector<std::uint8_t> boundary;
   std::vector<std::uint32_t> degree;  // incident edges
-  std::vector<VertexId> removed;      // deleted nodes, whose ids are unused until compaction
-  // The order in which smoothing visits the nodes: the vertices along a Hilbert curve over
-  // their positions at the start, then the inserted nodes in id order; place[v] is where v
-  // comes. A node's neighbours are then visited shortly before and after it, while their
-  // coordinates are still in cache; in id order (the refinement's insertion order) nearly every
-  // neighbour's coordinates came from main memory.
-  std::vector<VertexId> sweep;
-  std::vector<std::uint32_t> place;
+  std::vector<VertexId> removed;      // deleted nodes, whose ids are unused until the end
+  // The stage numbers the vertices along a Hilbert curve while it runs (see order_spatially in
+  // improve.cpp): old_id[v] is the id vertex v had before, new_id the inverse. The clean-up
+  // sweeps and the ties follow the caller's numbering, so that the result does not depend on
+  // this renaming.
+  std::span<const VertexId> old_id;
+  std::span<const VertexId> new_id;
   // For slide_on_curves: per vertex the index of the segment starting and of the one ending
   // there, or an index >= segments.size() when there is none or more than one; and the curves,
   // evaluated on first use. Empty without sliding.
@@ -137,6 +139,12 @@ struct Context {
   // Without bounds by region the triangle's label is not read: one cache miss less per node.
   [[nodiscard]] double area_bound_of(TriangleId t) const {
     return region_area_bound.empty() ? global_area_bound : area_bound(mesh.region(t));
+  }
+  // The id of v in the caller's numbering; a node inserted by the stage keeps its own.
+  [[nodiscard]] VertexId input_id(VertexId v) const { return v < old_id.size() ? old_id[v] : v; }
+  // The vertex of input id i (see input_id).
+  [[nodiscard]] VertexId vertex_of_input_id(VertexId i) const {
+    return i < new_id.size() ? new_id[i] : i;
   }
   // Registers a vertex added to the mesh (an interior node).
   void add_vertex_slot();

@@ -96,7 +96,7 @@ class Smoother {
       }
       pairs_ = ring_pairs_;
     } else {
-      pairs_ = context_.stars.of(context_.place[v]);
+      pairs_ = context_.stars.of(v);
     }
     bound_ = context_.area_bound_of(mesh_.vertex_triangle(v));
     const Point p = mesh_.point(v);
@@ -291,24 +291,24 @@ class Smoother {
 
 }  // namespace
 
-void StarIndex::build(const Triangulation& mesh, std::span<const std::uint32_t> place) {
-  const std::size_t n = place.size();
+void StarIndex::build(const Triangulation& mesh) {
+  const std::size_t n = mesh.vertex_count();
   offset.assign(n + 1, 0);
   const auto capacity = static_cast<TriangleId>(mesh.triangle_capacity());
   for (TriangleId t = 0; t < capacity; ++t) {
     if (!mesh.is_live(t)) continue;
-    for (const VertexId v : mesh.vertices(t)) ++offset[place[v] + 1];
+    for (const VertexId v : mesh.vertices(t)) ++offset[v + 1];
   }
   for (std::size_t i = 0; i < n; ++i) offset[i + 1] += offset[i];
   pairs.resize(offset[n]);
-  std::vector<std::uint32_t>& next = cursor;
+  LargeArray<std::uint32_t>& next = cursor;
   next.assign(offset.begin(), offset.end() - 1);
   for (TriangleId t = 0; t < capacity; ++t) {
     if (!mesh.is_live(t)) continue;
     const auto v = mesh.vertices(t);
-    pairs[next[place[v[0]]]++] = {v[1], v[2]};
-    pairs[next[place[v[1]]]++] = {v[2], v[0]};
-    pairs[next[place[v[2]]]++] = {v[0], v[1]};
+    pairs[next[v[0]]++] = {v[1], v[2]};
+    pairs[next[v[1]]++] = {v[2], v[0]};
+    pairs[next[v[2]]++] = {v[0], v[1]};
   }
 }
 
@@ -318,7 +318,7 @@ std::size_t smooth_nodes(Context& context, SmoothingMethod method) {
   constexpr std::size_t kStarRebuildShare = 8;
   if (!context.stars_current ||
       context.changed_stars.size() > context.mesh.vertex_count() / kStarRebuildShare) {
-    context.stars.build(context.mesh, context.place);
+    context.stars.build(context.mesh);
     for (const VertexId v : context.changed_stars) context.star_changed[v] = 0;
     context.changed_stars.clear();
     context.star_changed.resize(context.mesh.vertex_count(), 0);
@@ -327,7 +327,8 @@ std::size_t smooth_nodes(Context& context, SmoothingMethod method) {
   Smoother smoother(context, method);
   const bool slide = context.options.slide_on_curves;
   std::size_t moved = 0;
-  for (const VertexId v : context.sweep) {
+  const auto count = static_cast<VertexId>(context.mesh.vertex_count());
+  for (VertexId v = 0; v < count; ++v) {
     if (context.movable(v)) {
       moved += smoother.smooth_interior(v) ? 1 : 0;
     } else if (slide && context.boundary[v]) {
