@@ -12,13 +12,12 @@
 //   * kBfs, the paper's scheme: a forward breadth-first numbering, then three more passes in
 //     alternating directions (backward, forward, backward), each starting from the node the
 //     previous pass numbered last; a pass takes the neighbours of a node in the order of the
-//     previous pass's numbering. The passes run from two starts (a George-Liu
-//     pseudo-peripheral node and the node of lowest x); each of the eight passes, numbered
-//     against its scan, is a candidate, and so is kRcm's numbering of the part; the one with the
-//     smallest worse ratio to the band and envelope of the latter is kept, so the result is never
-//     worse than kRcm in both. On the meshes of the shared corpus (refined and improved at 30
-//     degrees, and the bare constrained triangulation) band and envelope are at most kRcm's, on
-//     average 0.88 and 0.92 of them.
+//     previous pass's numbering. The passes run from a George-Liu pseudo-peripheral node; each
+//     of the four passes, numbered against its scan, is a candidate, and so is kRcm's numbering
+//     of the part; the one with the smallest worse ratio to the band and envelope of the latter
+//     is kept, so the result is never worse than kRcm in both. On the meshes of the shared
+//     corpus (refined and improved at 30 degrees, and the bare constrained triangulation) band
+//     and envelope are at most kRcm's, on average 0.94 and 0.97 of them.
 //   * kBfsDistance, the paper's "correction for distances": kBfs, then one more scan from the
 //     start of the kept pass that takes the new neighbours of each node nearest (Euclidean) to
 //     that start first. The breadth-first levels stay, so the band stays that of a level

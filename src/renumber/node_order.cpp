@@ -20,6 +20,7 @@
 
 #include "planemesh/delaunay.hpp"
 #include "planemesh/error.hpp"
+#include "planemesh/large_array.hpp"
 #include "planemesh/renumber.hpp"
 
 namespace planemesh {
@@ -74,8 +75,12 @@ class NodeGraph {
       adjacent_[start_[a]++] = b;
       adjacent_[start_[b]++] = a;
     });
-    // A row holds a dozen entries or so, most of them twice: an insertion sort that drops the
-    // repeats as it goes compacts the rows in the same sweep that sorts them.
+    // A row holds a dozen entries or so, most of them twice. The repeats are dropped in one
+    // sweep with a mark per vertex (the row that last listed it), which leaves each row in the
+    // order the triangles filled it: every scan sorts the neighbours it takes by a key of its
+    // own, and the other uses of a row (degrees, levels, extremes) do not depend on its order.
+    // The marks stay in cache, since a row names vertices close to its own along the curve.
+    std::vector<VertexId> listed_by(n, kInvalid);
     std::size_t kept = 0;
     std::size_t begin = 0;
     for (std::size_t v = 0; v < n; ++v) {
@@ -83,12 +88,9 @@ class NodeGraph {
       const std::size_t end = start_[v];
       for (std::size_t j = begin; j < end; ++j) {
         const VertexId w = adjacent_[j];
-        std::size_t p = kept;
-        while (p > row && adjacent_[p - 1] > w) --p;
-        if (p > row && adjacent_[p - 1] == w) continue;
-        for (std::size_t q = kept; q > p; --q) adjacent_[q] = adjacent_[q - 1];
-        adjacent_[p] = w;
-        ++kept;
+        if (listed_by[w] == v) continue;
+        listed_by[w] = static_cast<VertexId>(v);
+        adjacent_[kept++] = w;
       }
       start_[v] = row;
       begin = end;
@@ -127,8 +129,10 @@ class NodeGraph {
   }
 
  private:
-  std::vector<Offset> start_;
-  std::vector<VertexId> adjacent_;
+  // Tens of megabytes for a large mesh, filled once: in huge pages, where a fault per 4 KiB
+  // page would cost more than the fill.
+  LargeArray<Offset> start_;
+  LargeArray<VertexId> adjacent_;
 };
 
 // The visited marks of the scans, a byte per vertex so that they stay in cache even on the whole
@@ -251,7 +255,7 @@ class ReversedPassQuality {
 
 // Two numberings of a part's vertices side by side, the previous pass's and the one being made:
 // a scan reads both for every neighbour it meets, from one cache line.
-using PassNumbers = std::vector<std::array<VertexId, 2>>;
+using PassNumbers = LargeArray<std::array<VertexId, 2>>;
 
 template <class Graph>
 MatrixProfile reversed_pass_quality(const Graph& graph, const PassNumbers& numbers,
@@ -331,16 +335,16 @@ double squared_distance(const Point& a, const Point& b) {
 // the effectiveness") and answers with the alternating passes: a forward breadth-first
 // numbering, then three more in alternating directions, each from the node the previous pass
 // numbered last; a pass takes the neighbours of a node in the order of the previous pass's
-// numbering (at first the input ids). Their numbering still depends on the start, so the passes
-// run from two: a pseudo-peripheral node of George and Liu and the node of lowest x (an extreme
-// of the part whatever the input numbering). Every pass is then a candidate,
-// numbered against its scan (its last node first): as in reverse Cuthill-McKee, that keeps the
-// envelope lower than numbering along the scan, with the same band (on the corpus the numbering
-// along the scan never won). The choice among them is measured against reverse Cuthill-McKee
-// (see below). Over the shared corpus (56 meshes) the mean ratios of band and envelope to reverse
-// Cuthill-McKee's were 0.877 and 0.918 with the node of highest x as a third start, 0.879 and
-// 0.920 without it, 0.900 and 0.930 from the pseudo-peripheral node alone: the third start
-// cost a third of the time for a fifth of a percent.
+// numbering (at first the input ids). The passes run from a pseudo-peripheral node of George
+// and Liu. Every pass is then a candidate, numbered against its scan (its last node first): as
+// in reverse Cuthill-McKee, that keeps the envelope lower than numbering along the scan, with
+// the same band (on the corpus the numbering along the scan never won). The choice among them
+// is measured against reverse Cuthill-McKee (see below). A second start, the node of lowest x,
+// ran four more passes: over the shared corpus (54 meshes) it lowered the mean ratios of band
+// and envelope to reverse Cuthill-McKee's from 0.937 and 0.969 to 0.930 and 0.960, no mesh
+// came within 5% of Cuthill-McKee's without it, and on the 1M-triangle benchmark mesh no pass
+// from either start beat Cuthill-McKee's numbering while the second start cost a sixth of the
+// stage's time.
 // The correction for distances then scans once more from the start of the chosen pass, taking
 // the new neighbours of each node nearest to that start first: the fronts stay breadth-first
 // levels, so the band stays that of a level structure (sorting the whole part by distance, as
@@ -351,17 +355,12 @@ void number_part(const Mesh& mesh, const Graph& graph, std::span<const VertexId>
                  bool correct_for_distances, Marks& marks, std::vector<VertexId>& visit,
                  VertexId first_id, std::vector<VertexId>& new_id) {
   const auto size = static_cast<VertexId>(part.size());
-  // Local names of the pseudo-peripheral node and the node of lowest x (ties: lowest input id);
-  // George and Liu search from the node of lowest input id.
-  std::array<VertexId, 2> starts{0, 0};
+  // George and Liu search from the node of lowest input id; local names.
   VertexId lowest_id = 0;
   for (VertexId i = 1; i < size; ++i) {
-    const Point& p = mesh.points[part[i]];
     if (part[i] < part[lowest_id]) lowest_id = i;
-    const Point& q = mesh.points[part[starts[1]]];
-    if (p.x < q.x || (p.x == q.x && part[i] < part[starts[1]])) starts[1] = i;
   }
-  starts[0] =
+  const VertexId root =
       pseudo_peripheral(lowest_id, graph, marks, visit, [&](VertexId v) { return part[v]; });
 
   // Cuthill and McKee's scan from the pseudo-peripheral node, reversed, is the yardstick and
@@ -374,7 +373,7 @@ void number_part(const Mesh& mesh, const Graph& graph, std::span<const VertexId>
   // soon as it is measured: only the best numbering so far is kept, in one buffer.
   PassNumbers numbers(size);
   scan(
-      graph, marks, starts[0], [&](VertexId v) { return std::make_pair(graph.degree(v), part[v]); },
+      graph, marks, root, [&](VertexId v) { return std::make_pair(graph.degree(v), part[v]); },
       visit);
   for (VertexId i = 0; i < size; ++i) numbers[visit[i]][0] = i;
   const MatrixProfile yardstick = reversed_pass_quality(graph, numbers, 0, true);
@@ -390,7 +389,7 @@ void number_part(const Mesh& mesh, const Graph& graph, std::span<const VertexId>
     bool forward;
     bool yardstick;
   };
-  Chosen chosen{worse_ratio(yardstick), starts[0], true, true};
+  Chosen chosen{worse_ratio(yardstick), root, true, true};
   std::vector<VertexId> numbering(size);
   for (VertexId v = 0; v < size; ++v) numbering[v] = numbers[v][0];
   auto add_candidate = [&](const MatrixProfile& quality, VertexId start, bool forward,
@@ -401,28 +400,22 @@ void number_part(const Mesh& mesh, const Graph& graph, std::span<const VertexId>
     for (VertexId v = 0; v < size; ++v) numbering[v] = numbers[v][column];
   };
   constexpr int kPasses = 4;
-  for (std::size_t s = 0; s < starts.size(); ++s) {
-    if (std::find(starts.begin(), starts.begin() + static_cast<std::ptrdiff_t>(s), starts[s]) !=
-        starts.begin() + static_cast<std::ptrdiff_t>(s)) {
-      continue;
-    }
-    std::size_t from = 0;
-    for (VertexId i = 0; i < size; ++i) numbers[i][from] = part[i];
-    VertexId start = starts[s];
-    VertexId previous_start = start;
-    for (int pass = 0; pass < kPasses; ++pass) {
-      const bool forward = pass % 2 == 0;
-      ReversedPassQuality previous(!forward);
-      const VertexId last = paper_pass(graph, start, forward, numbers, from, visit, previous);
-      if (pass > 0) add_candidate(previous.quality(), previous_start, !forward, from);
-      from = 1 - from;
-      previous_start = start;
-      start = last;
-    }
-    constexpr bool kLastForward = kPasses % 2 == 1;
-    add_candidate(reversed_pass_quality(graph, numbers, from, kLastForward), previous_start,
-                  kLastForward, from);
+  std::size_t from = 0;
+  for (VertexId i = 0; i < size; ++i) numbers[i][from] = part[i];
+  VertexId start = root;
+  VertexId previous_start = start;
+  for (int pass = 0; pass < kPasses; ++pass) {
+    const bool forward = pass % 2 == 0;
+    ReversedPassQuality previous(!forward);
+    const VertexId last = paper_pass(graph, start, forward, numbers, from, visit, previous);
+    if (pass > 0) add_candidate(previous.quality(), previous_start, !forward, from);
+    from = 1 - from;
+    previous_start = start;
+    start = last;
   }
+  constexpr bool kLastForward = kPasses % 2 == 1;
+  add_candidate(reversed_pass_quality(graph, numbers, from, kLastForward), previous_start,
+                kLastForward, from);
   if (correct_for_distances) {
     const Point& origin = mesh.points[part[chosen.start]];
     std::vector<double> distance(size);
