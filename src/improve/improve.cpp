@@ -254,6 +254,8 @@ PassReport measure(const Context& context) {
   double min_measure = improve::kAboveEveryAngle;
   double sum = 0.0;
   for (TriangleId t = 0; t < mesh.triangle_capacity(); ++t) {
+    improve::prefetch_corners(mesh, t + improve::kPrefetchAhead,
+                              [&](VertexId u) { return &mesh.point(u); });
     if (!mesh.is_live(t)) continue;
     const auto v = mesh.vertices(t);
     const Point& a = mesh.point(v[0]);

@@ -157,6 +157,18 @@ struct Context {
   const Curve& curve(EdgeId edge);
 };
 
+// The sweeps over the triangles read data of each one's corners (coordinates, degrees), and
+// the triangles lie in the refinement's order, so those data are anywhere in memory: at each
+// triangle a sweep asks for the data of the triangle kPrefetchAhead ids on, so that the loads
+// overlap instead of waiting for main memory one after the other. `address` gives the address
+// of a vertex's data.
+inline constexpr TriangleId kPrefetchAhead = 16;
+template <class Address>
+void prefetch_corners(const Triangulation& mesh, TriangleId t, Address address) {
+  if (t >= mesh.triangle_capacity() || !mesh.is_live(t)) return;
+  for (const VertexId v : mesh.vertices(t)) __builtin_prefetch(address(v));
+}
+
 // alpha (formula 2) of a triangle known to be counter-clockwise.
 [[nodiscard]] inline double alpha_of_ccw(const Point& a, const Point& b, const Point& c) {
   const double abx = b.x - a.x, aby = b.y - a.y;

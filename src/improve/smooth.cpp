@@ -296,6 +296,7 @@ void StarIndex::build(const Triangulation& mesh) {
   offset.assign(n + 1, 0);
   const auto capacity = static_cast<TriangleId>(mesh.triangle_capacity());
   for (TriangleId t = 0; t < capacity; ++t) {
+    prefetch_corners(mesh, t + kPrefetchAhead, [&](VertexId v) { return &offset[v + 1]; });
     if (!mesh.is_live(t)) continue;
     for (const VertexId v : mesh.vertices(t)) ++offset[v + 1];
   }
@@ -304,6 +305,7 @@ void StarIndex::build(const Triangulation& mesh) {
   LargeArray<std::uint32_t>& next = cursor;
   next.assign(offset.begin(), offset.end() - 1);
   for (TriangleId t = 0; t < capacity; ++t) {
+    prefetch_corners(mesh, t + kPrefetchAhead, [&](VertexId u) { return &next[u]; });
     if (!mesh.is_live(t)) continue;
     const auto v = mesh.vertices(t);
     pairs[next[v[0]]++] = {v[1], v[2]};

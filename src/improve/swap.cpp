@@ -1,5 +1,6 @@
 // Edge swapping: by the inner-angle criterion (paper §6.2, Fig. 23-24) and to balance node
 // degrees (§6.3.2, Fig. 30-31). Constrained edges are never swapped.
+#include <algorithm>
 #include <cassert>
 #include <cstdint>
 #include <string>
@@ -51,16 +52,30 @@ std::size_t swap_edges(Context& context) {
   };
   stack.clear();
   const auto capacity = static_cast<TriangleId>(mesh.triangle_capacity());
-  for (TriangleId t = 0; t < capacity; ++t) {
-    if (!mesh.is_live(t)) continue;
-    for (int k = 0; k < 3; ++k) {
-      const HalfEdge h = half_edge(t, k);
-      if (h > mesh.twin(h)) continue;  // each edge once (kInvalid is the largest id)
-      settle(h);
-      while (!stack.empty()) {
-        const HalfEdge e = stack.back();
-        stack.pop_back();
-        settle(e);
+  // The triangles lie in the refinement's order, so the one across an edge, whose apex the test
+  // reads, is anywhere in memory: nearly every edge waited for main memory. A block of
+  // triangles first reads the apexes across its edges (and prefetches their points) in a loop of
+  // independent loads, which the processor overlaps; the tests then find them in cache.
+  constexpr TriangleId kBlock = 32;
+  for (TriangleId block = 0; block < capacity; block += kBlock) {
+    const TriangleId end = std::min<TriangleId>(capacity, block + kBlock);
+    for (TriangleId t = block; t < end; ++t) {
+      for (int k = 0; k < 3; ++k) {
+        const HalfEdge g = mesh.twin(half_edge(t, k));
+        if (g != kInvalid) __builtin_prefetch(&mesh.point(mesh.apex(g)));
+      }
+    }
+    for (TriangleId t = block; t < end; ++t) {
+      if (!mesh.is_live(t)) continue;
+      for (int k = 0; k < 3; ++k) {
+        const HalfEdge h = half_edge(t, k);
+        if (h > mesh.twin(h)) continue;  // each edge once (kInvalid is the largest id)
+        settle(h);
+        while (!stack.empty()) {
+          const HalfEdge e = stack.back();
+          stack.pop_back();
+          settle(e);
+        }
       }
     }
   }
@@ -78,6 +93,7 @@ std::size_t balance_degrees(Context& context) {
   // triangles end.
   auto regular = [](std::uint32_t d) { return d - 5 <= 1; };
   for (TriangleId t = 0; t < capacity; ++t) {
+    prefetch_corners(mesh, t + kPrefetchAhead, [&](VertexId v) { return &degree[v]; });
     if (!mesh.is_live(t)) continue;
     const auto corners = mesh.vertices(t);
     if (regular(degree[corners[0]]) && regular(degree[corners[1]]) && regular(degree[corners[2]])) {
