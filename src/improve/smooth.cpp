@@ -330,7 +330,16 @@ std::size_t smooth_nodes(Context& context, SmoothingMethod method) {
   const bool slide = context.options.slide_on_curves;
   std::size_t moved = 0;
   const auto count = static_cast<VertexId>(context.mesh.vertex_count());
+  // The neighbours of a node lie close to it in memory, yet the sweep still waited for their
+  // coordinates often: it asks for those of the node kStarsAhead ids on.
+  constexpr VertexId kStarsAhead = 8;
   for (VertexId v = 0; v < count; ++v) {
+    const VertexId ahead = v + kStarsAhead;
+    if (ahead < count && !context.star_changed[ahead]) {
+      for (const StarIndex::Pair& pair : context.stars.of(ahead)) {
+        __builtin_prefetch(&context.mesh.point(pair[0]));
+      }
+    }
     if (context.movable(v)) {
       moved += smoother.smooth_interior(v) ? 1 : 0;
     } else if (slide && context.boundary[v]) {
