@@ -127,6 +127,10 @@ class NodeGraph {
   [[nodiscard]] std::span<const VertexId> neighbours(VertexId v) const {
     return {adjacent_.data() + start_[v], degree(v)};
   }
+  // Asks for the row of v ahead of its use. A breadth-first front crosses the part, so the rows
+  // of the vertices in visiting order lie apart in memory: a scan asks for the row of the vertex
+  // kRowsAhead places on in its visiting list, so that the loads overlap.
+  void prefetch_row(VertexId v) const { __builtin_prefetch(adjacent_.data() + start_[v]); }
 
  private:
   // Tens of megabytes for a large mesh, filled once: in huge pages, where a fault per 4 KiB
@@ -134,6 +138,13 @@ class NodeGraph {
   LargeArray<Offset> start_;
   LargeArray<VertexId> adjacent_;
 };
+
+inline constexpr std::size_t kRowsAhead = 8;
+
+template <class Graph>
+void prefetch_ahead(const Graph& graph, const std::vector<VertexId>& visit, std::size_t i) {
+  if (i + kRowsAhead < visit.size()) graph.prefetch_row(visit[i + kRowsAhead]);
+}
 
 // The visited marks of the scans, a byte per vertex so that they stay in cache even on the whole
 // mesh's graph in a random numbering. A scan clears the marks it set through its visiting list,
@@ -178,6 +189,7 @@ void scan(const Graph& graph, Marks& marks, VertexId root, Key key, std::vector<
   visit.push_back(root);
   marks.reach(root);
   for (std::size_t i = 0; i < visit.size(); ++i) {
+    prefetch_ahead(graph, visit, i);
     const std::size_t first_new = visit.size();
     for (const VertexId w : graph.neighbours(visit[i])) {
       if (marks.reach(w)) visit.push_back(w);
@@ -201,6 +213,7 @@ std::size_t levels(const Graph& graph, Marks& marks, VertexId root, std::vector<
     last_level = begin;
     ++count;
     for (std::size_t i = begin; i < end; ++i) {
+      prefetch_ahead(graph, visit, i);
       for (const VertexId w : graph.neighbours(visit[i])) {
         if (marks.reach(w)) visit.push_back(w);
       }
@@ -295,6 +308,7 @@ VertexId paper_pass(const Graph& graph, VertexId start, bool forward, PassNumber
   visit.push_back(start);
   number(0);
   for (std::size_t i = 0; i < visit.size(); ++i) {
+    prefetch_ahead(graph, visit, i);
     const VertexId v = visit[i];
     const std::size_t first_new = visit.size();
     const VertexId rank = numbers[v][from];
@@ -490,6 +504,7 @@ Parts find_parts(const Graph& graph, std::span<const VertexId> name, std::vector
     visit.push_back(root);
     part_of[root] = part;
     for (std::size_t i = 0; i < visit.size(); ++i) {
+      prefetch_ahead(graph, visit, i);
       for (const VertexId w : graph.neighbours(visit[i])) {
         if (part_of[w] == kInvalid) {
           part_of[w] = part;
