@@ -54,25 +54,11 @@ mkdir -p "$out"
 # holes are as close to the circles as planemesh's nodes on them.
 side_of() { awk -v a="$1" 'BEGIN { printf "%.6g", sqrt(4 * a / sqrt(3)) }'; }
 
-# CGAL gets planemesh's boundary nodes: the constrained triangulation's .poly, with the hole
-# seeds of the JSON domain added (planemesh's .poly writer records none).
+# CGAL gets planemesh's boundary nodes: the constrained triangulation's .poly, whose writer
+# records a point in each hole.
 boundary=$out/boundary.poly
 "$planemesh" mesh --quiet "$domain.json" --refine none --size "$(side_of "$area")" \
-  -o "$out/boundary-nodes.poly"
-holes=$(grep -o '"seed": \[[^]]*\], "hole": true' "$domain.json" | tr -d '[],"a-z:' |
-  awk '{ printf "%s %s;", $1, $2 }')
-awk -v holes="$holes" '
-  { line[NR] = $0 }
-  END {
-    if (line[NR] != "0") {
-      print "run_refine.sh: the .poly file does not end with its hole count 0" >"/dev/stderr"
-      exit 1
-    }
-    for (i = 1; i < NR; ++i) print line[i]
-    n = split(holes, hole, ";") - 1
-    print n
-    for (i = 1; i <= n; ++i) print i, hole[i]
-  }' "$out/boundary-nodes.poly" >"$boundary"
+  -o "$boundary"
 echo "boundary: $(head -n 1 "$boundary" | awk '{ print $1 }') nodes" >&2
 
 # Runs COMMAND under GNU time, its output kept in FILE.log, and writes "cpu-seconds peak-KiB"
