@@ -355,7 +355,7 @@ std::size_t remove_sparse_nodes(Context& context) {
   const auto count = static_cast<VertexId>(context.mesh.vertex_count());
   for (VertexId i = 0; i < count; ++i) {
     const VertexId v = context.vertex_of_input_id(i);
-    if (context.movable(v) && context.degree[v] <= 4) sparse.push_back(v);
+    if (context.degree[v] <= 4 && context.movable(v)) sparse.push_back(v);
   }
   std::size_t removed = 0;
   Ring& ring = context.ring;
@@ -374,7 +374,7 @@ std::size_t split_dense_nodes(Context& context) {
   const auto count = static_cast<VertexId>(context.mesh.vertex_count());
   for (VertexId i = 0; i < count; ++i) {
     const VertexId v = context.vertex_of_input_id(i);
-    if (context.movable(v) && context.degree[v] >= 8) splitter.relieve(v, inserted);
+    if (context.degree[v] >= 8 && context.movable(v)) splitter.relieve(v, inserted);
   }
   return inserted;
 }

@@ -379,34 +379,40 @@ ImproveStats improve_mesh(BoundaryTriangulation& boundary, const Domain& domain,
   Context context{boundary.mesh, boundary.segments, domain, options};
   context.old_id = old_id;
   context.new_id = new_id;
-  mark_boundary_and_count_degrees(context);
-  index_segments(context);
-
   ImproveStats stats;
-  stats.initial = measure(context);
-  const int limit = options.until_stable ? options.max_passes_until_stable : options.passes;
-  double previous_mean = stats.initial.mean_alpha;
-  bool closing = false;
-  PassProgress progress{monitor, 0, limit};
-  for (int pass = 0; pass < limit; ++pass) {
-    const bool last = closing || pass + 1 == limit;
-    progress.pass = pass + 1;
-    const PassReport& report = stats.passes.emplace_back(
-        run_pass(context, last ? options.final_smoothing : options.smoothing, progress));
-    if (monitor) monitor->check_nodes(report.vertices, "improvement");
-    if (closing) break;
-    if (options.until_stable) {
-      const bool changed = report.moved + report.swapped + report.balanced + report.removed_nodes +
-                               report.inserted_nodes >
-                           0;
-      if (!changed || report.mean_alpha - previous_mean < options.min_gain) {
-        // Stable under the ordinary smoothing: one closing pass with the final one, if it is
-        // another method.
-        if (options.final_smoothing == options.smoothing) break;
-        closing = true;
+  try {
+    mark_boundary_and_count_degrees(context);
+    index_segments(context);
+
+    stats.initial = measure(context);
+    const int limit = options.until_stable ? options.max_passes_until_stable : options.passes;
+    double previous_mean = stats.initial.mean_alpha;
+    bool closing = false;
+    PassProgress progress{monitor, 0, limit};
+    for (int pass = 0; pass < limit; ++pass) {
+      const bool last = closing || pass + 1 == limit;
+      progress.pass = pass + 1;
+      const PassReport& report = stats.passes.emplace_back(
+          run_pass(context, last ? options.final_smoothing : options.smoothing, progress));
+      if (monitor) monitor->check_nodes(report.vertices, "improvement");
+      if (closing) break;
+      if (options.until_stable) {
+        const bool changed = report.moved + report.swapped + report.balanced +
+                                 report.removed_nodes + report.inserted_nodes >
+                             0;
+        if (!changed || report.mean_alpha - previous_mean < options.min_gain) {
+          // Stable under the ordinary smoothing: one closing pass with the final one, if it is
+          // another method.
+          if (options.final_smoothing == options.smoothing) break;
+          closing = true;
+        }
       }
+      previous_mean = report.mean_alpha;
     }
-    previous_mean = report.mean_alpha;
+  } catch (...) {
+    // A bad segment or the time limit stops the stage with a valid mesh: its ids go back too.
+    restore_ids(context, boundary);
+    throw;
   }
   restore_ids(context, boundary);
   stats.seconds = std::chrono::duration<double>(Clock::now() - start).count();

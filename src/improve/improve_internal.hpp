@@ -64,8 +64,9 @@ inline constexpr double kAboveEveryAngle = 1.0;
 // the connectivity changes.
 struct StarIndex {
   using Pair = std::array<VertexId, 2>;
-  // Three pairs per triangle, tens of megabytes: in huge pages, since a fault per 4 KiB page
-  // costs more than the sweep that fills it.
+  // Three pairs per triangle, tens of megabytes: in huge pages, since with 4 KiB pages the
+  // faults of the first fill and the TLB misses of the sweeps that read it cost a tenth of the
+  // stage's time on the 1M-triangle benchmark.
   LargeArray<std::uint32_t> offset;  // per vertex, then the end
   LargeArray<Pair> pairs;
   LargeArray<std::uint32_t> cursor;  // scratch of build

@@ -629,6 +629,40 @@ TEST(Improve, UntilStableStopsWhenThePassesStopPayingOff) {
   EXPECT_LE(improve_mesh(capped.boundary, capped.domain, options).passes.size(), 4u);
 }
 
+// The stage numbers the vertices along a Hilbert curve while it runs (for random points a
+// thorough shuffle): every vertex gets its id back, so with swaps alone, which move no node,
+// each id still names the same point.
+TEST(Improve, EveryVertexGetsItsIdBack) {
+  Scene s = random_square(2000, 41);
+  const auto points = s.boundary.mesh.points();
+  const std::vector<Point> before(points.begin(), points.end());
+  ImproveOptions options;
+  options.smooth = false;
+  options.cleanup = false;
+  (void)improve_mesh(s.boundary, s.domain, options);
+  ASSERT_EQ(s.boundary.mesh.vertex_count(), before.size());
+  for (VertexId v = 0; v < before.size(); ++v) {
+    ASSERT_EQ(s.boundary.mesh.point(v), before[v]) << "vertex " << v;
+  }
+  expect_sound(s, boundary_positions(s));
+}
+
+// A stage that fails after the renaming (here: sliding without the domain's curves) leaves the
+// mesh as it found it, ids included.
+TEST(Improve, AFailureGivesTheVerticesTheirIdsBack) {
+  Scene s = random_square(500, 43);
+  Scene copy = random_square(500, 43);
+  ImproveOptions options;
+  options.slide_on_curves = true;
+  EXPECT_THROW((void)improve_mesh(s.boundary, Domain{}, options), Error);
+  EXPECT_TRUE(same_mesh(s.boundary.mesh, copy.boundary.mesh));
+  ASSERT_EQ(s.boundary.segments.size(), copy.boundary.segments.size());
+  for (std::size_t i = 0; i < s.boundary.segments.size(); ++i) {
+    EXPECT_EQ(s.boundary.segments[i].a, copy.boundary.segments[i].a) << "segment " << i;
+    EXPECT_EQ(s.boundary.segments[i].b, copy.boundary.segments[i].b) << "segment " << i;
+  }
+}
+
 TEST(Improve, NoPassesLeaveTheMeshAlone) {
   Scene s = random_square(500, 37);
   Scene copy = random_square(500, 37);
