@@ -8,6 +8,9 @@ target_link_libraries(make_points PRIVATE planemesh_flags)
 add_executable(mesh_quality mesh_quality.cpp)
 target_link_libraries(mesh_quality PRIVATE planemesh planemesh_flags)
 
+add_executable(bench_domain bench_domain.cpp)
+target_link_libraries(bench_domain PRIVATE planemesh planemesh_flags)
+
 add_executable(bench_renumber bench_renumber.cpp)
 target_link_libraries(bench_renumber PRIVATE planemesh planemesh_flags)
 

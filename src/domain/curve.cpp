@@ -231,6 +231,7 @@ Curve::Curve(Point start, Point end, const EdgeShape& shape) {
   state->breaks = state->kind->breakpoints();
   BoundingBox box{start, start};
   double total = 0.0;
+  state->cumulative.reserve(state->breaks.size());
   state->cumulative.push_back(0.0);
   for (std::size_t i = 0; i + 1 < state->breaks.size(); ++i) {
     const double a = state->breaks[i];

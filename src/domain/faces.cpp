@@ -26,6 +26,7 @@
 #include <cstdint>
 #include <limits>
 #include <numeric>
+#include <span>
 
 #include "domain/format.hpp"
 #include "domain/hull.hpp"
@@ -112,19 +113,26 @@ class FaceBuilder {
     return tangent_point(geometry(edge_of(h)), !is_reversed(h));
   }
 
+  // The half-edges around all vertices are runs of one flat array: a million vertices would
+  // otherwise each hold a vector of their own.
   void sort_around_vertices() {
     const std::size_t half_edges = 2 * domain_.edges.size();
-    outgoing_.assign(domain_.vertices.size(), {});
+    outgoing_begin_.assign(domain_.vertices.size() + 1, 0);
+    for (HalfEdge h = 0; h < half_edges; ++h) ++outgoing_begin_[origin(h) + 1];
+    for (std::size_t v = 0; v < domain_.vertices.size(); ++v)
+      outgoing_begin_[v + 1] += outgoing_begin_[v];
+    outgoing_.resize(half_edges);
+    std::vector<std::uint32_t> next_free(outgoing_begin_.begin(), outgoing_begin_.end() - 1);
     std::vector<Point> towards(half_edges);
     for (HalfEdge h = 0; h < half_edges; ++h) {
-      outgoing_[origin(h)].push_back(h);
+      outgoing_[next_free[origin(h)]++] = h;
       towards[h] = direction_point(h);
     }
     position_.assign(half_edges, 0);
     for (VertexId v = 0; v < domain_.vertices.size(); ++v) {
       const Point o = domain_.vertices[v].position;
       const auto upper = [o](Point q) { return q.y > o.y || (q.y == o.y && q.x > o.x); };
-      std::vector<HalfEdge>& around = outgoing_[v];
+      const std::span<HalfEdge> around = outgoing(v);
       std::sort(around.begin(), around.end(), [&](HalfEdge a, HalfEdge b) {
         const Point qa = towards[a];
         const Point qb = towards[b];
@@ -137,9 +145,16 @@ class FaceBuilder {
     }
   }
 
+  [[nodiscard]] std::span<HalfEdge> outgoing(VertexId v) {
+    return {outgoing_.data() + outgoing_begin_[v], outgoing_.data() + outgoing_begin_[v + 1]};
+  }
+  [[nodiscard]] std::span<const HalfEdge> outgoing(VertexId v) const {
+    return {outgoing_.data() + outgoing_begin_[v], outgoing_.data() + outgoing_begin_[v + 1]};
+  }
+
   HalfEdge next(HalfEdge h) const {
     const HalfEdge twin = h ^ 1u;
-    const std::vector<HalfEdge>& around = outgoing_[origin(twin)];
+    const std::span<const HalfEdge> around = outgoing(origin(twin));
     return around[(position_[twin] + around.size() - 1) % around.size()];
   }
 
@@ -170,7 +185,7 @@ class FaceBuilder {
     component_of_.assign(domain_.vertices.size(), kInvalid);
     std::vector<std::uint32_t> component_of_root(domain_.vertices.size(), kInvalid);
     for (VertexId v = 0; v < domain_.vertices.size(); ++v) {
-      if (outgoing_[v].empty()) continue;
+      if (outgoing(v).empty()) continue;
       std::uint32_t& c = component_of_root[root(v)];
       if (c == kInvalid) {
         c = static_cast<std::uint32_t>(components_.size());
@@ -190,13 +205,13 @@ class FaceBuilder {
       edge_area[e] = geometry(e).curve.area_integral(domain_.vertices[c.representative].position);
     }
     for (Cycle& cycle : cycles_) {
-      std::vector<Point> corners;
+      const Point first = geometry(edge_of(cycle.half_edges.front())).box.min;
+      cycle.box = {first, first};
       for (const HalfEdge h : cycle.half_edges) {
         cycle.area += is_reversed(h) ? -edge_area[edge_of(h)] : edge_area[edge_of(h)];
-        corners.push_back(geometry(edge_of(h)).box.min);
-        corners.push_back(geometry(edge_of(h)).box.max);
+        extend_box(cycle.box, geometry(edge_of(h)).box.min);
+        extend_box(cycle.box, geometry(edge_of(h)).box.max);
       }
-      cycle.box = box_of(corners);
     }
     for (Component& c : components_) {
       c.outer = *std::min_element(
@@ -315,7 +330,7 @@ class FaceBuilder {
       faces[target].area += cycles_[component.outer].area;
     }
     for (VertexId v = 0; v < domain_.vertices.size(); ++v) {
-      if (!outgoing_[v].empty()) continue;
+      if (!outgoing(v).empty()) continue;
       const Point p = domain_.vertices[v].position;
       faces[face_holding(p, kInvalid, "an isolated vertex")].isolated_vertices.push_back(v);
     }
@@ -376,8 +391,9 @@ class FaceBuilder {
   const Domain& domain_;
   const std::vector<std::optional<EdgeGeometry>>& geometry_;
   double resolution_;
-  std::vector<std::vector<HalfEdge>> outgoing_;  // per vertex, counter-clockwise
-  std::vector<std::uint32_t> position_;          // of each half-edge around its origin
+  std::vector<std::uint32_t> outgoing_begin_;  // per vertex, its run of outgoing_
+  std::vector<HalfEdge> outgoing_;             // around each vertex, counter-clockwise
+  std::vector<std::uint32_t> position_;        // of each half-edge around its origin
   std::vector<Cycle> cycles_;
   std::vector<std::uint32_t> cycle_of_;      // per half-edge
   std::vector<std::uint32_t> component_of_;  // per vertex; kInvalid when isolated

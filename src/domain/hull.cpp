@@ -127,11 +127,13 @@ std::vector<Point> convex_hull(std::vector<Point> points) {
 
 BoundingBox box_of(const std::vector<Point>& points) {
   BoundingBox box{points.front(), points.front()};
-  for (const Point p : points) {
-    box.min = {std::min(box.min.x, p.x), std::min(box.min.y, p.y)};
-    box.max = {std::max(box.max.x, p.x), std::max(box.max.y, p.y)};
-  }
+  for (const Point p : points) extend_box(box, p);
   return box;
+}
+
+void extend_box(BoundingBox& box, Point p) {
+  box.min = {std::min(box.min.x, p.x), std::min(box.min.y, p.y)};
+  box.max = {std::max(box.max.x, p.x), std::max(box.max.y, p.y)};
 }
 
 bool boxes_overlap(const BoundingBox& a, const BoundingBox& b) {

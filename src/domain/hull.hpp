@@ -13,6 +13,9 @@ namespace planemesh::detail {
 std::vector<Point> convex_hull(std::vector<Point> points);
 
 BoundingBox box_of(const std::vector<Point>& points);
+// Grows `box` to hold p, as box_of does point by point: the box of points met one at a time,
+// without gathering them first.
+void extend_box(BoundingBox& box, Point p);
 bool boxes_overlap(const BoundingBox& a, const BoundingBox& b);  // closed boxes
 bool box_contains(const BoundingBox& box, Point p);
 

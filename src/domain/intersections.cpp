@@ -24,13 +24,15 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <set>
-#include <unordered_map>
+#include <span>
 #include <utility>
 
 #include "domain/format.hpp"
 #include "domain/hull.hpp"
 #include "domain/report.hpp"
+#include "domain/sparse_cells.hpp"
 
 namespace planemesh::detail {
 
@@ -53,46 +55,32 @@ struct Item {
 // double range would otherwise have an infinite width and no cells.
 class PieceGrid {
  public:
-  using Key = std::uint64_t;
-  struct Cell {
-    Key key;
-    std::uint32_t begin;
-    std::uint32_t end;
-  };
+  using Key = SparseCells::Key;
+  using Cell = SparseCells::Cell;
 
   PieceGrid(const BoundingBox& box, const std::vector<BoundingBox>& reaches) : box_(box) {
     choose_cell_size(reaches);
     std::vector<std::pair<Key, std::uint32_t>> entries;
+    entries.reserve(reaches.size());
     for (std::size_t i = 0; i < reaches.size(); ++i) {
       const auto item = static_cast<std::uint32_t>(i);
       for_each_key(reaches[i], [&](Key key) { entries.emplace_back(key, item); });
     }
-    std::sort(entries.begin(), entries.end());
-    items_.reserve(entries.size());
-    for (const auto& [key, item] : entries) {
-      if (cells_.empty() || cells_.back().key != key) {
-        const auto at = static_cast<std::uint32_t>(items_.size());
-        cells_.push_back({key, at, at});
-      }
-      items_.push_back(item);
-      ++cells_.back().end;
-    }
-    cell_at_.reserve(cells_.size());
-    for (std::size_t c = 0; c < cells_.size(); ++c) cell_at_.emplace(cells_[c].key, c);
+    cells_ = SparseCells(std::move(entries));
   }
 
   // Calls f with the items of each occupied cell that b covers.
   template <class F>
   void for_each_cell(const BoundingBox& b, const F& f) const {
     for_each_key(b, [&](Key key) {
-      const auto found = cell_at_.find(key);
-      if (found != cell_at_.end()) f(cells_[found->second]);
+      const std::uint32_t found = cells_.find(key);
+      if (found != SparseCells::kNoCell) f(cells_.cells()[found]);
     });
   }
 
   [[nodiscard]] Key cell_of(Point p) const { return key(column_of(p.x), row_of(p.y)); }
-  [[nodiscard]] const std::vector<Cell>& cells() const { return cells_; }
-  [[nodiscard]] std::uint32_t item(std::uint32_t at) const { return items_[at]; }
+  [[nodiscard]] const std::vector<Cell>& cells() const { return cells_.cells(); }
+  [[nodiscard]] std::uint32_t item(std::uint32_t at) const { return cells_.item(at); }
 
  private:
   // Bounds the key to 48 bits and the conversion of an offset to a cell number to int.
@@ -166,9 +154,7 @@ class PieceGrid {
   double cell_size_ = 1.0;
   int columns_ = 1;
   int rows_ = 1;
-  std::vector<Cell> cells_;                       // occupied cells, by key
-  std::vector<std::uint32_t> items_;              // the items of each cell, in a run
-  std::unordered_map<Key, std::size_t> cell_at_;  // occupied cell of each key
+  SparseCells cells_;
 };
 
 // A point where two pieces are allowed to meet: a vertex of both edges, or (vertex kInvalid) the
@@ -240,13 +226,8 @@ class Checker {
         resolution_(resolution),
         out_(out),
         items_(collect(geometry, resolution)),
-        grid_(bounds(domain, geometry), reaches(items_)),
-        incident_(domain.vertices.size()) {
-    for (EdgeId e = 0; e < domain.edges.size(); ++e) {
-      if (!geometry[e]) continue;
-      incident_[domain.edges[e].first].push_back(e);
-      incident_[domain.edges[e].second].push_back(e);
-    }
+        grid_(bounds(domain, geometry), reaches(items_)) {
+    index_incident_edges();
   }
 
   void run() {
@@ -264,7 +245,10 @@ class Checker {
  private:
   static std::vector<Item> collect(const std::vector<std::optional<EdgeGeometry>>& geometry,
                                    double resolution) {
+    std::size_t count = 0;
+    for (const auto& g : geometry) count += g ? g->pieces.size() : 0;
     std::vector<Item> items;
+    items.reserve(count);
     for (const auto& g : geometry) {
       if (!g) continue;
       for (const Piece& piece : g->pieces) {
@@ -287,14 +271,47 @@ class Checker {
 
   static BoundingBox bounds(const Domain& domain,
                             const std::vector<std::optional<EdgeGeometry>>& geometry) {
-    std::vector<Point> corners;
+    std::optional<BoundingBox> box;
+    const auto add = [&box](Point p) {
+      if (box) {
+        extend_box(*box, p);
+      } else {
+        box = BoundingBox{p, p};
+      }
+    };
     for (const auto& g : geometry) {
-      if (g) corners.insert(corners.end(), {g->box.min, g->box.max});
+      if (!g) continue;
+      add(g->box.min);
+      add(g->box.max);
     }
     for (const DomainVertex& v : domain.vertices) {
-      if (std::isfinite(v.position.x) && std::isfinite(v.position.y)) corners.push_back(v.position);
+      if (std::isfinite(v.position.x) && std::isfinite(v.position.y)) add(v.position);
     }
-    return corners.empty() ? BoundingBox{} : box_of(corners);
+    return box.value_or(BoundingBox{});
+  }
+
+  // The edges with geometry at each vertex, in increasing order, as runs of one flat array.
+  void index_incident_edges() {
+    incident_begin_.assign(domain_.vertices.size() + 1, 0);
+    for (EdgeId e = 0; e < domain_.edges.size(); ++e) {
+      if (!geometry_[e]) continue;
+      ++incident_begin_[domain_.edges[e].first + 1];
+      ++incident_begin_[domain_.edges[e].second + 1];
+    }
+    for (std::size_t v = 0; v < domain_.vertices.size(); ++v)
+      incident_begin_[v + 1] += incident_begin_[v];
+    incident_edges_.resize(incident_begin_.back());
+    std::vector<std::uint32_t> next(incident_begin_.begin(), incident_begin_.end() - 1);
+    for (EdgeId e = 0; e < domain_.edges.size(); ++e) {
+      if (!geometry_[e]) continue;
+      incident_edges_[next[domain_.edges[e].first]++] = e;
+      incident_edges_[next[domain_.edges[e].second]++] = e;
+    }
+  }
+
+  [[nodiscard]] std::span<const EdgeId> incident(VertexId v) const {
+    return {incident_edges_.data() + incident_begin_[v],
+            incident_edges_.data() + incident_begin_[v + 1]};
   }
 
   // Straight edges hold a vertex when orient2d says so; curves when it is within the resolution
@@ -327,7 +344,7 @@ class Checker {
   // other over a stretch that no refinement can afford, so they are found by their tangents.
   void find_tangent_edges() {
     for (VertexId v = 0; v < domain_.vertices.size(); ++v) {
-      const std::vector<EdgeId>& around = incident_[v];
+      const std::span<const EdgeId> around = incident(v);
       for (std::size_t i = 0; i < around.size(); ++i) {
         for (std::size_t j = i + 1; j < around.size(); ++j) {
           const EdgeGeometry& a = *geometry_[around[i]];
@@ -356,7 +373,7 @@ class Checker {
     violation.location = domain_.vertices[v].position;
     out_.push_back(std::move(violation));
     // The edges at the vertex touch `edge` there; that contact is this finding, not another.
-    for (const EdgeId other : incident_[v]) settled_.insert(std::minmax(other, edge));
+    for (const EdgeId other : incident(v)) settled_.insert(std::minmax(other, edge));
   }
 
   void compare(PieceGrid::Key cell, const Item& a, const Item& b) {
@@ -430,7 +447,8 @@ class Checker {
   std::vector<Violation>& out_;
   std::vector<Item> items_;
   PieceGrid grid_;
-  std::vector<std::vector<EdgeId>> incident_;    // edges with geometry at each vertex
+  std::vector<std::uint32_t> incident_begin_;  // per vertex, its run of incident_edges_
+  std::vector<EdgeId> incident_edges_;
   std::set<std::pair<EdgeId, EdgeId>> settled_;  // edge pairs already reported
 };
 

@@ -52,14 +52,24 @@ std::array<Piece, 2> split_piece(const Curve& curve, const Piece& piece) {
 EdgeGeometry make_edge_geometry(const Curve& curve, EdgeId edge) {
   EdgeGeometry geometry{curve, {}, {curve.start(), curve.start()}};
   const std::vector<double>& breaks = curve.breakpoints();
+  const auto flat = [](const Piece& piece) {
+    const double chord = std::hypot(piece.last.x - piece.first.x, piece.last.y - piece.first.y);
+    const double middle = 0.5 * (piece.s0 + piece.s1);
+    return deviation(piece) <= 0.125 * chord || !(piece.s0 < middle && middle < piece.s1);
+  };
+  // Most intervals are flat at once (every segment is): the stack is only for those that are not.
+  std::vector<Piece> stack;
   for (std::size_t i = 0; i + 1 < breaks.size(); ++i) {
-    std::vector<Piece> stack{make_piece(curve, edge, breaks[i], breaks[i + 1])};
+    Piece whole = make_piece(curve, edge, breaks[i], breaks[i + 1]);
+    if (flat(whole)) {
+      geometry.pieces.push_back(std::move(whole));
+      continue;
+    }
+    stack.push_back(std::move(whole));
     while (!stack.empty()) {
       Piece piece = std::move(stack.back());
       stack.pop_back();
-      const double chord = std::hypot(piece.last.x - piece.first.x, piece.last.y - piece.first.y);
-      const double middle = 0.5 * (piece.s0 + piece.s1);
-      if (deviation(piece) <= 0.125 * chord || !(piece.s0 < middle && middle < piece.s1)) {
+      if (flat(piece)) {
         geometry.pieces.push_back(std::move(piece));
         continue;
       }
@@ -69,7 +79,8 @@ EdgeGeometry make_edge_geometry(const Curve& curve, EdgeId edge) {
     }
   }
   for (const Piece& piece : geometry.pieces) {
-    geometry.box = box_of({geometry.box.min, geometry.box.max, piece.box.min, piece.box.max});
+    extend_box(geometry.box, piece.box.min);
+    extend_box(geometry.box, piece.box.max);
   }
   return geometry;
 }

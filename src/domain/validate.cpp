@@ -12,8 +12,9 @@
 // Region numbers are checked last; they never block the faces.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
-#include <map>
+#include <optional>
 
 #include "domain/faces.hpp"
 #include "domain/format.hpp"
@@ -56,28 +57,36 @@ void check_vertices(const Domain& domain, std::vector<Violation>& out) {
   }
 }
 
+// Sorting the coordinates with the ids, rather than ids by their coordinates, keeps the sort on
+// one flat array; equal coordinates (with -0 equal to +0) keep the ids in increasing order.
 void check_coincident_vertices(const Domain& domain, std::vector<Violation>& out) {
-  std::vector<VertexId> order;
+  struct Entry {
+    Point at;
+    VertexId vertex;
+  };
+  std::vector<Entry> order;
+  order.reserve(domain.vertices.size());
   for (VertexId v = 0; v < domain.vertices.size(); ++v) {
-    if (finite(domain.vertices[v].position)) order.push_back(v);
+    if (finite(domain.vertices[v].position)) order.push_back({domain.vertices[v].position, v});
   }
-  const auto at = [&domain](VertexId v) { return domain.vertices[v].position; };
-  std::stable_sort(order.begin(), order.end(), [&](VertexId a, VertexId b) {
-    return at(a).x < at(b).x || (at(a).x == at(b).x && at(a).y < at(b).y);
+  std::sort(order.begin(), order.end(), [](const Entry& a, const Entry& b) {
+    if (a.at.x != b.at.x) return a.at.x < b.at.x;
+    if (a.at.y != b.at.y) return a.at.y < b.at.y;
+    return a.vertex < b.vertex;
   });
   for (std::size_t i = 0; i < order.size();) {
     std::size_t j = i + 1;
-    while (j < order.size() && at(order[j]) == at(order[i])) ++j;
+    while (j < order.size() && order[j].at == order[i].at) ++j;
     if (j - i > 1) {
-      std::vector<VertexId> group(order.begin() + static_cast<std::ptrdiff_t>(i),
-                                  order.begin() + static_cast<std::ptrdiff_t>(j));
-      std::sort(group.begin(), group.end());
-      Violation violation = make_violation(
-          ViolationKind::kCoincidentVertices,
-          "vertices " + detail::format_list({group.begin(), group.end()}) + " are all at " +
-              format_point(at(group.front())) + ": merge them into one vertex");
+      std::vector<VertexId> group;
+      for (std::size_t k = i; k < j; ++k) group.push_back(order[k].vertex);
+      const Point at = domain.vertices[group.front()].position;
+      Violation violation =
+          make_violation(ViolationKind::kCoincidentVertices,
+                         "vertices " + detail::format_list({group.begin(), group.end()}) +
+                             " are all at " + format_point(at) + ": merge them into one vertex");
       violation.vertices = group;
-      violation.location = at(group.front());
+      violation.location = at;
       out.push_back(std::move(violation));
     }
     i = j;
@@ -122,19 +131,41 @@ bool check_edge(const Domain& domain, EdgeId e, std::vector<Violation>& out) {
   return true;
 }
 
+// Each straight edge after the first on its pair of vertices is reported, in edge order, with
+// that first edge; one sort of the pairs finds them all.
 void check_duplicate_edges(const Domain& domain, const std::vector<bool>& usable,
                            std::vector<Violation>& out) {
-  std::map<std::pair<VertexId, VertexId>, EdgeId> first_edge;
+  struct Entry {
+    std::uint64_t pair;  // lower vertex id in the high half
+    EdgeId edge;
+  };
+  std::vector<Entry> entries;
+  entries.reserve(domain.edges.size());
   for (EdgeId e = 0; e < domain.edges.size(); ++e) {
     const DomainEdge& edge = domain.edges[e];
     if (!usable[e] || !std::holds_alternative<StraightShape>(edge.shape)) continue;
-    const auto [it, inserted] = first_edge.emplace(std::minmax(edge.first, edge.second), e);
-    if (inserted) continue;
+    const auto [lo, hi] = std::minmax(edge.first, edge.second);
+    entries.push_back({(std::uint64_t{lo} << 32) | hi, e});
+  }
+  std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
+    return a.pair != b.pair ? a.pair < b.pair : a.edge < b.edge;
+  });
+  std::vector<std::pair<EdgeId, EdgeId>> repeats;  // (edge, first edge on its pair)
+  for (std::size_t i = 1; i < entries.size(); ++i) {
+    std::size_t first = i - 1;
+    while (i < entries.size() && entries[i].pair == entries[first].pair) {
+      repeats.emplace_back(entries[i].edge, entries[first].edge);
+      ++i;
+    }
+  }
+  std::sort(repeats.begin(), repeats.end());
+  for (const auto& [e, first] : repeats) {
+    const DomainEdge& edge = domain.edges[e];
     Violation violation =
         make_violation(ViolationKind::kDuplicateEdge,
-                       edge_label(domain, e) + " and " + edge_label(domain, it->second) +
+                       edge_label(domain, e) + " and " + edge_label(domain, first) +
                            " are both straight and join the same two vertices: remove one of them");
-    violation.edges = {it->second, e};
+    violation.edges = {first, e};
     violation.vertices = {edge.first, edge.second};
     out.push_back(std::move(violation));
   }
@@ -166,18 +197,26 @@ void check_regions(const Domain& domain, std::vector<Violation>& out) {
 // the rounding of its coordinates.
 double resolution_of(const Domain& domain,
                      const std::vector<std::optional<detail::EdgeGeometry>>& geometry) {
-  std::vector<Point> points;
+  std::optional<BoundingBox> box;
+  double magnitude = 0.0;
+  const auto add = [&](Point p) {
+    if (box) {
+      detail::extend_box(*box, p);
+    } else {
+      box = BoundingBox{p, p};
+    }
+    magnitude = std::max({magnitude, std::abs(p.x), std::abs(p.y)});
+  };
   for (const DomainVertex& v : domain.vertices) {
-    if (finite(v.position)) points.push_back(v.position);
+    if (finite(v.position)) add(v.position);
   }
   for (const auto& g : geometry) {
-    if (g) points.insert(points.end(), {g->box.min, g->box.max});
+    if (!g) continue;
+    add(g->box.min);
+    add(g->box.max);
   }
-  if (points.empty()) return std::numeric_limits<double>::min();
-  double magnitude = 0.0;
-  for (const Point p : points) magnitude = std::max({magnitude, std::abs(p.x), std::abs(p.y)});
-  const BoundingBox box = detail::box_of(points);
-  return std::max({1e-10 * std::hypot(box.width(), box.height()), 1e-14 * magnitude,
+  if (!box) return std::numeric_limits<double>::min();
+  return std::max({1e-10 * std::hypot(box->width(), box->height()), 1e-14 * magnitude,
                    std::numeric_limits<double>::min()});
 }
 

@@ -1,28 +1,22 @@
-// Merging uses a hash of the exact coordinates (with -0 folded into +0). Vertices on straight
-// edges are found through a sparse grid of vertex buckets with cells about as large as the edges:
-// each edge visits the cells its bounding box covers, so the work stays near-linear both for
-// vertices spread over the area and for a boundary of a million edges.
+// Merging sorts the exact coordinates (with -0 equal to +0). Vertices on straight edges are
+// found through a sparse grid of vertex buckets with cells about as large as the edges: each edge
+// visits the cells its bounding box covers, so the work stays near-linear both for vertices
+// spread over the area and for a boundary of a million edges. A domain without coincident
+// vertices or vertices on edges keeps its vertices and edges as they are, uncopied.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <sstream>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
+#include "domain/sparse_cells.hpp"
 #include "planemesh/predicates.hpp"
 #include "planemesh/repair.hpp"
 
 namespace planemesh {
 
 namespace {
-
-struct CoordinateHash {
-  std::size_t operator()(const std::pair<double, double>& p) const {
-    const std::size_t hx = std::hash<double>()(p.first);
-    return hx ^ (std::hash<double>()(p.second) + 0x9e3779b97f4a7c15ull + (hx << 6) + (hx >> 2));
-  }
-};
 
 std::string point_text(const Point& p) {
   std::ostringstream text;
@@ -35,51 +29,94 @@ bool is_finite(const Point& p) {
   return std::isfinite(p.x) && std::isfinite(p.y);
 }
 
+// For each vertex, the first vertex at its position (itself when it is the first), from one sort
+// of the coordinates; -0 equals +0. Vertices with a non-finite coordinate are never merged.
+std::vector<VertexId> first_at_each_position(const std::vector<DomainVertex>& vertices) {
+  struct Entry {
+    Point at;
+    VertexId vertex;
+  };
+  std::vector<Entry> entries;
+  entries.reserve(vertices.size());
+  for (VertexId v = 0; v < vertices.size(); ++v) {
+    if (is_finite(vertices[v].position)) entries.push_back({vertices[v].position, v});
+  }
+  std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
+    if (a.at.x != b.at.x) return a.at.x < b.at.x;
+    if (a.at.y != b.at.y) return a.at.y < b.at.y;
+    return a.vertex < b.vertex;
+  });
+  std::vector<VertexId> first(vertices.size());
+  for (VertexId v = 0; v < vertices.size(); ++v) first[v] = v;
+  for (std::size_t i = 1; i < entries.size(); ++i) {
+    if (entries[i].at == entries[i - 1].at) first[entries[i].vertex] = first[entries[i - 1].vertex];
+  }
+  return first;
+}
+
+std::uint64_t vertex_pair_key(VertexId a, VertexId b) {
+  return (std::uint64_t{std::min(a, b)} << 32) | std::max(a, b);
+}
+
 void merge_coincident_vertices(RepairResult& r) {
   // The repaired domain keeps the first vertex at each position; ids are compacted in order.
-  std::unordered_map<std::pair<double, double>, VertexId, CoordinateHash> first_at;
-  const std::vector<DomainVertex> input = std::move(r.domain.vertices);
-  const auto count = static_cast<VertexId>(input.size());
-  first_at.reserve(count);
-  r.domain.vertices.clear();
-  r.domain.vertices.reserve(count);
+  const auto count = static_cast<VertexId>(r.domain.vertices.size());
+  const std::vector<VertexId> first_at = first_at_each_position(r.domain.vertices);
   r.vertex_of.resize(count);
+  r.input_vertex.reserve(count);
   std::vector<bool> merged(count, false);
-  std::vector<VertexId>& input_of = r.input_vertex;
-  input_of.reserve(count);
   for (VertexId v = 0; v < count; ++v) {
-    const Point& p = input[v].position;
-    const auto new_id = static_cast<VertexId>(r.domain.vertices.size());
-    const auto [it, inserted] = first_at.try_emplace({p.x + 0.0, p.y + 0.0}, new_id);
-    if (inserted || !is_finite(p)) {
-      r.vertex_of[v] = new_id;
-      r.domain.vertices.push_back(input[v]);
-      input_of.push_back(v);
+    if (first_at[v] == v) {
+      r.vertex_of[v] = static_cast<VertexId>(r.input_vertex.size());
+      r.input_vertex.push_back(v);
       continue;
     }
-    r.vertex_of[v] = it->second;
+    r.vertex_of[v] = r.vertex_of[first_at[v]];
     merged[v] = true;
-    const VertexId kept = input_of[it->second];
     r.diagnostics.push_back(
-        {Diagnostic::Level::kWarning, "vertex " + std::to_string(v) + " at " + point_text(p) +
-                                          " has the coordinates of vertex " + std::to_string(kept) +
-                                          ": merged into it"});
+        {Diagnostic::Level::kWarning,
+         "vertex " + std::to_string(v) + " at " + point_text(r.domain.vertices[v].position) +
+             " has the coordinates of vertex " + std::to_string(first_at[v]) + ": merged into it"});
   }
+  r.source_edge.resize(r.domain.edges.size());
+  for (EdgeId e = 0; e < r.domain.edges.size(); ++e) r.source_edge[e] = e;
+  if (r.input_vertex.size() == count) return;
+  std::vector<DomainVertex> kept_vertices;
+  kept_vertices.reserve(r.input_vertex.size());
+  for (const VertexId v : r.input_vertex) kept_vertices.push_back(std::move(r.domain.vertices[v]));
+  r.domain.vertices = std::move(kept_vertices);
+
+  const auto remapped = [&](const DomainEdge& edge) {
+    return merged[edge.first] || merged[edge.second];
+  };
+  const auto in_range = [count](const DomainEdge& edge) {
+    return edge.first < count && edge.second < count;
+  };
+  // Only edges on a pair of vertices that a remapped straight edge joins can be dropped as
+  // repeats; the pairs of the others need not be looked up at all.
+  std::vector<std::uint64_t> touched;
+  for (const DomainEdge& edge : r.domain.edges) {
+    if (!in_range(edge) || !remapped(edge) || !std::holds_alternative<StraightShape>(edge.shape))
+      continue;
+    touched.push_back(vertex_pair_key(r.vertex_of[edge.first], r.vertex_of[edge.second]));
+  }
+  std::sort(touched.begin(), touched.end());
+  touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+  struct StraightEdge {
+    EdgeId edge = kInvalid;
+    bool remapped = false;
+  };
+  std::vector<StraightEdge> first_between(touched.size());
+
   std::vector<DomainEdge> kept;
   std::vector<EdgeId> source;
   kept.reserve(r.domain.edges.size());
   source.reserve(r.domain.edges.size());
-  struct StraightEdge {
-    EdgeId edge;
-    bool remapped;
-  };
-  std::unordered_map<std::uint64_t, StraightEdge> straight_between;
-  straight_between.reserve(r.domain.edges.size());
   for (EdgeId e = 0; e < r.domain.edges.size(); ++e) {
-    DomainEdge edge = r.domain.edges[e];
-    if (edge.first < count && edge.second < count) {
+    DomainEdge& edge = r.domain.edges[e];
+    if (in_range(edge)) {
       const bool was_loop = edge.first == edge.second;
-      const bool remapped = merged[edge.first] || merged[edge.second];
+      const bool is_remapped = remapped(edge);
       edge.first = r.vertex_of[edge.first];
       edge.second = r.vertex_of[edge.second];
       if (!was_loop && edge.first == edge.second) {
@@ -89,17 +126,19 @@ void merge_coincident_vertices(RepairResult& r) {
         continue;
       }
       if (std::holds_alternative<StraightShape>(edge.shape) && !was_loop) {
-        const auto lo = std::min(edge.first, edge.second);
-        const auto hi = std::max(edge.first, edge.second);
-        const auto [it, inserted] =
-            straight_between.try_emplace((std::uint64_t{lo} << 32) | hi, StraightEdge{e, remapped});
-        // Duplicates made by merging are dropped; duplicates in the input stay for validation.
-        if (!inserted && (remapped || it->second.remapped)) {
-          r.diagnostics.push_back(
-              {Diagnostic::Level::kWarning, "edge " + std::to_string(e) + " repeats edge " +
-                                                std::to_string(it->second.edge) +
-                                                " after merging: dropped"});
-          continue;
+        const std::uint64_t key = vertex_pair_key(edge.first, edge.second);
+        const auto at = std::lower_bound(touched.begin(), touched.end(), key);
+        if (at != touched.end() && *at == key) {
+          StraightEdge& first = first_between[static_cast<std::size_t>(at - touched.begin())];
+          if (first.edge == kInvalid) {
+            first = {e, is_remapped};
+          } else if (is_remapped || first.remapped) {
+            // Duplicates made by merging are dropped; duplicates in the input stay for validation.
+            r.diagnostics.push_back({Diagnostic::Level::kWarning,
+                                     "edge " + std::to_string(e) + " repeats edge " +
+                                         std::to_string(first.edge) + " after merging: dropped"});
+            continue;
+          }
         }
       }
     }
@@ -127,7 +166,7 @@ bool is_testable_straight_edge(const Domain& domain, const DomainEdge& edge) {
 // of the number of edges and vertices, so a few long edges cannot multiply the work.
 class VertexGrid {
  public:
-  using Key = std::uint64_t;
+  using Key = detail::SparseCells::Key;
 
   explicit VertexGrid(const Domain& domain) {
     bool any = false;
@@ -139,29 +178,22 @@ class VertexGrid {
       box_.max = {std::max(box_.max.x, v.position.x), std::max(box_.max.y, v.position.y)};
     }
     choose_cell_size(domain);
-    std::vector<std::pair<Key, VertexId>> entries;
+    std::vector<std::pair<Key, std::uint32_t>> entries;
     entries.reserve(domain.vertices.size());
     for (VertexId v = 0; v < domain.vertices.size(); ++v) {
       const Point& p = domain.vertices[v].position;
       if (is_finite(p)) entries.emplace_back(key(column(p.x), row(p.y)), v);
     }
-    std::sort(entries.begin(), entries.end());
-    vertices_.reserve(entries.size());
-    for (const auto& [cell, v] : entries) {
-      const auto at = static_cast<std::uint32_t>(vertices_.size());
-      ++cell_at_.try_emplace(cell, at, at).first->second.second;
-      vertices_.push_back(v);
-    }
+    cells_ = detail::SparseCells(std::move(entries));
   }
 
   template <typename Visit>
   void visit_box(const Point& a, const Point& b, Visit&& visit) const {
-    for_each_key(a, b, [&](Key cell) {
-      const auto found = cell_at_.find(cell);
-      if (found == cell_at_.end()) return;
-      for (std::uint32_t at = found->second.first; at < found->second.second; ++at) {
-        visit(vertices_[at]);
-      }
+    for_each_key(a, b, [&](Key key) {
+      const std::uint32_t found = cells_.find(key);
+      if (found == detail::SparseCells::kNoCell) return;
+      const detail::SparseCells::Cell& cell = cells_.cells()[found];
+      for (std::uint32_t at = cell.begin; at < cell.end; ++at) visit(cells_.item(at));
     });
   }
 
@@ -242,8 +274,7 @@ class VertexGrid {
   double cell_size_ = 1.0;
   int columns_ = 1;
   int rows_ = 1;
-  std::vector<VertexId> vertices_;  // the vertices of each occupied cell, in a run
-  std::unordered_map<Key, std::pair<std::uint32_t, std::uint32_t>> cell_at_;  // run of each cell
+  detail::SparseCells cells_;  // the vertices of each occupied cell
 };
 
 // Orders points of the line a -> b from a towards b by the coordinate in which a and b differ,
@@ -256,25 +287,34 @@ bool nearer_a(const Point& a, const Point& b, const Point& p, const Point& q) {
 void split_edges_at_vertices_on_them(RepairResult& r) {
   const Domain& domain = r.domain;
   const VertexGrid grid(domain);
-  std::vector<DomainEdge> edges;
-  std::vector<EdgeId> source;
-  edges.reserve(domain.edges.size());
-  source.reserve(domain.edges.size());
+  // (edge, vertex strictly inside it), by edge; most domains have none and keep their edges.
+  std::vector<std::pair<EdgeId, VertexId>> found;
   for (EdgeId e = 0; e < domain.edges.size(); ++e) {
     const DomainEdge& edge = domain.edges[e];
-    std::vector<VertexId> inside;
-    if (is_testable_straight_edge(domain, edge)) {
-      const Point& a = domain.vertices[edge.first].position;
-      const Point& b = domain.vertices[edge.second].position;
-      grid.visit_box(a, b, [&](VertexId v) {
-        if (v == edge.first || v == edge.second) return;
-        const Point& p = domain.vertices[v].position;
-        if (p == a || p == b) return;
-        // Strictly between a and b on the line: collinear, and the angle at p is straight.
-        if (orient2d(a, b, p) == Sign::kZero && dot_sign(a, p, b) == Sign::kNegative)
-          inside.push_back(v);
-      });
-    }
+    if (!is_testable_straight_edge(domain, edge)) continue;
+    const Point& a = domain.vertices[edge.first].position;
+    const Point& b = domain.vertices[edge.second].position;
+    grid.visit_box(a, b, [&](VertexId v) {
+      if (v == edge.first || v == edge.second) return;
+      const Point& p = domain.vertices[v].position;
+      if (p == a || p == b) return;
+      // Strictly between a and b on the line: collinear, and the angle at p is straight.
+      if (orient2d(a, b, p) == Sign::kZero && dot_sign(a, p, b) == Sign::kNegative)
+        found.emplace_back(e, v);
+    });
+  }
+  if (found.empty()) return;
+  std::vector<DomainEdge> edges;
+  std::vector<EdgeId> source;
+  edges.reserve(domain.edges.size() + found.size());
+  source.reserve(domain.edges.size() + found.size());
+  std::size_t next = 0;
+  std::vector<VertexId> inside;
+  for (EdgeId e = 0; e < domain.edges.size(); ++e) {
+    const DomainEdge& edge = domain.edges[e];
+    inside.clear();
+    for (; next < found.size() && found[next].first == e; ++next)
+      inside.push_back(found[next].second);
     if (inside.empty()) {
       edges.push_back(edge);
       source.push_back(r.source_edge[e]);
