@@ -1,12 +1,12 @@
 // CPU seconds of the domain stage (repair and validation) on polygons of many vertices, against
 // the stages that follow it when the polygon is meshed without refinement.
 //
-//   bench_domain [--runs R] [--shape circle|star] [--poly FILE] COUNT...
+//   bench_domain [--runs R] [--domain-only] [--poly FILE] COUNT...
 //
-// circle: COUNT vertices on the unit circle; star: COUNT vertices alternating between radius 1
-// and 0.5, so that every edge is long against the spacing of the vertices along the boundary.
-// Each figure is the median of R runs (default 3); the runs of the counts alternate. --poly writes
-// the polygon of the last count as a Triangle .poly file instead, for the command-line tool.
+// The polygon has COUNT vertices on the unit circle. Each figure is the median of R runs (default
+// 3); the runs of the counts alternate. --poly writes the polygon of the last count as a Triangle
+// .poly file instead, for the command-line tool.
+// --domain-only times repair and validation only.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -31,28 +31,27 @@ double cpu_seconds() {
   return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
 }
 
-Point polygon_point(std::string_view shape, std::size_t i, std::size_t count) {
+Point polygon_point(std::size_t i, std::size_t count) {
   const double a = 2.0 * std::numbers::pi * static_cast<double>(i) / static_cast<double>(count);
-  const double r = shape == "star" && i % 2 == 1 ? 0.5 : 1.0;
-  return {r * std::cos(a), r * std::sin(a)};
+  return {std::cos(a), std::sin(a)};
 }
 
-Domain polygon(std::string_view shape, std::size_t count) {
+Domain polygon(std::size_t count) {
   Domain domain;
   std::vector<VertexId> loop;
   loop.reserve(count);
   for (std::size_t i = 0; i < count; ++i)
-    loop.push_back(domain.add_vertex(polygon_point(shape, i, count)));
+    loop.push_back(domain.add_vertex(polygon_point(i, count)));
   for (std::size_t i = 0; i < count; ++i) domain.add_edge(loop[i], loop[(i + 1) % count]);
   return domain;
 }
 
-bool write_poly(const char* file, std::string_view shape, std::size_t count) {
+bool write_poly(const char* file, std::size_t count) {
   std::FILE* out = std::fopen(file, "w");
   if (out == nullptr) return false;
   std::fprintf(out, "%zu 2 0 0\n", count);
   for (std::size_t i = 0; i < count; ++i) {
-    const Point p = polygon_point(shape, i, count);
+    const Point p = polygon_point(i, count);
     std::fprintf(out, "%zu %.17g %.17g\n", i, p.x, p.y);
   }
   std::fprintf(out, "%zu 0\n", count);
@@ -73,14 +72,17 @@ struct Figures {
   std::vector<std::string> stage_order;
 };
 
-void run_once(const Domain& domain, Figures& figures) {
-  double start = cpu_seconds();
-  const planemesh::RepairResult repaired = planemesh::repair_domain(domain);
-  figures.repair.push_back(cpu_seconds() - start);
-  start = cpu_seconds();
-  const planemesh::DomainReport report = planemesh::validate(repaired.domain);
-  figures.validate.push_back(cpu_seconds() - start);
-  if (!report.ok()) std::fprintf(stderr, "bench_domain: the polygon is not valid\n");
+void run_once(const Domain& domain, bool domain_only, Figures& figures) {
+  {
+    double start = cpu_seconds();
+    const planemesh::RepairResult repaired = planemesh::repair_domain(domain);
+    figures.repair.push_back(cpu_seconds() - start);
+    start = cpu_seconds();
+    const planemesh::DomainReport report = planemesh::validate(repaired.domain);
+    figures.validate.push_back(cpu_seconds() - start);
+    if (!report.ok()) std::fprintf(stderr, "bench_domain: the polygon is not valid\n");
+  }
+  if (domain_only) return;
   planemesh::MeshOptions options;
   options.refine.mode = planemesh::RefineMode::kNone;
   const planemesh::MeshResult result = planemesh::generate(domain, options);
@@ -95,35 +97,34 @@ void run_once(const Domain& domain, Figures& figures) {
 
 int main(int argc, char** argv) {
   int runs = 3;
-  std::string shape = "circle";
   const char* poly = nullptr;
+  bool domain_only = false;
   std::vector<std::size_t> counts;
   for (int i = 1; i < argc; ++i) {
     const std::string_view arg = argv[i];
     if (arg == "--runs" && i + 1 < argc) {
       runs = std::max(1, std::atoi(argv[++i]));
-    } else if (arg == "--shape" && i + 1 < argc) {
-      shape = argv[++i];
+    } else if (arg == "--domain-only") {
+      domain_only = true;
     } else if (arg == "--poly" && i + 1 < argc) {
       poly = argv[++i];
     } else {
       counts.push_back(static_cast<std::size_t>(std::strtoull(argv[i], nullptr, 10)));
     }
   }
-  if (counts.empty() || (shape != "circle" && shape != "star") ||
+  if (counts.empty() ||
       std::any_of(counts.begin(), counts.end(), [](std::size_t n) { return n < 3; })) {
-    std::fprintf(stderr,
-                 "usage: bench_domain [--runs R] [--shape circle|star] [--poly FILE] COUNT...\n");
+    std::fprintf(stderr, "usage: bench_domain [--runs R] [--domain-only] [--poly FILE] COUNT...\n");
     return 2;
   }
-  if (poly != nullptr) return write_poly(poly, shape, counts.back()) ? 0 : 1;
+  if (poly != nullptr) return write_poly(poly, counts.back()) ? 0 : 1;
   std::vector<Domain> domains;
-  for (const std::size_t n : counts) domains.push_back(polygon(shape, n));
+  for (const std::size_t n : counts) domains.push_back(polygon(n));
   std::vector<Figures> figures(counts.size());
   for (int run = 0; run < runs; ++run) {
-    for (std::size_t k = 0; k < counts.size(); ++k) run_once(domains[k], figures[k]);
+    for (std::size_t k = 0; k < counts.size(); ++k) run_once(domains[k], domain_only, figures[k]);
   }
-  std::printf("%s, CPU seconds, medians of %d runs\n", shape.c_str(), runs);
+  std::printf("circle, CPU seconds, medians of %d runs\n", runs);
   for (std::size_t k = 0; k < counts.size(); ++k) {
     const Figures& f = figures[k];
     std::printf("%9zu  repair %7.3f  validate %7.3f", counts[k], median(f.repair),

@@ -236,9 +236,16 @@ Curve::Curve(Point start, Point end, const EdgeShape& shape) {
   for (std::size_t i = 0; i + 1 < state->breaks.size(); ++i) {
     const double a = state->breaks[i];
     const double b = state->breaks[i + 1];
-    for (const Point p : hull_of(*state, a, b)) {
+    const auto grow = [&box](Point p) {
       box = {{std::min(box.min.x, p.x), std::min(box.min.y, p.y)},
              {std::max(box.max.x, p.x), std::max(box.max.y, p.y)}};
+    };
+    // A segment's hull is its two ends: no need to build it for each of a million edges.
+    if (state->kind->is_straight()) {
+      grow(start);
+      grow(end);
+    } else {
+      for (const Point p : hull_of(*state, a, b)) grow(p);
     }
     total += span_length(*state, a, b);
     state->cumulative.push_back(total);

@@ -58,13 +58,13 @@ class PieceGrid {
   using Key = SparseCells::Key;
   using Cell = SparseCells::Cell;
 
-  PieceGrid(const BoundingBox& box, const std::vector<BoundingBox>& reaches) : box_(box) {
-    choose_cell_size(reaches);
+  PieceGrid(const BoundingBox& box, const std::vector<Item>& items) : box_(box) {
+    choose_cell_size(items);
     std::vector<std::pair<Key, std::uint32_t>> entries;
-    entries.reserve(reaches.size());
-    for (std::size_t i = 0; i < reaches.size(); ++i) {
+    entries.reserve(items.size());
+    for (std::size_t i = 0; i < items.size(); ++i) {
       const auto item = static_cast<std::uint32_t>(i);
-      for_each_key(reaches[i], [&](Key key) { entries.emplace_back(key, item); });
+      for_each_key(items[i].reach, [&](Key key) { entries.emplace_back(key, item); });
     }
     cells_ = SparseCells(std::move(entries));
   }
@@ -88,22 +88,23 @@ class PieceGrid {
   // The cells the boxes cover together, in pieces: more than this and the cells grow.
   static constexpr double kCoverPerPiece = 8.0;
 
-  void choose_cell_size(const std::vector<BoundingBox>& reaches) {
+  void choose_cell_size(const std::vector<Item>& items) {
     const double w = 0.5 * box_.max.x - 0.5 * box_.min.x;
     const double h = 0.5 * box_.max.y - 0.5 * box_.min.y;
     const double extent = std::max(w, h);
-    if (!(extent > 0.0) || reaches.empty()) return;
+    if (!(extent > 0.0) || items.empty()) return;
     std::vector<double> sizes;
-    sizes.reserve(reaches.size());
-    for (const BoundingBox& b : reaches) {
+    sizes.reserve(items.size());
+    for (const Item& item : items) {
+      const BoundingBox& b = item.reach;
       sizes.push_back(std::max(0.5 * b.max.x - 0.5 * b.min.x, 0.5 * b.max.y - 0.5 * b.min.y));
     }
     const auto middle = sizes.begin() + static_cast<std::ptrdiff_t>(sizes.size() / 2);
     std::nth_element(sizes.begin(), middle, sizes.end());
     const double smallest = extent / kMaxGridSide;
     cell_size_ = std::min(extent, std::max(*middle, smallest));
-    const double budget = kCoverPerPiece * static_cast<double>(reaches.size()) + 64.0;
-    while (cell_size_ < extent && covered_cells(reaches) > budget) {
+    const double budget = kCoverPerPiece * static_cast<double>(items.size()) + 64.0;
+    while (cell_size_ < extent && covered_cells(items) > budget) {
       cell_size_ = std::min(extent, 2.0 * cell_size_);
     }
     set_counts();
@@ -116,10 +117,11 @@ class PieceGrid {
     rows_ = static_cast<int>(std::clamp(std::ceil(h / cell_size_), 1.0, kMaxGridSide));
   }
 
-  [[nodiscard]] double covered_cells(const std::vector<BoundingBox>& reaches) {
+  [[nodiscard]] double covered_cells(const std::vector<Item>& items) {
     set_counts();
     double total = 0.0;
-    for (const BoundingBox& b : reaches) {
+    for (const Item& item : items) {
+      const BoundingBox& b = item.reach;
       total += static_cast<double>(column_of(b.max.x) - column_of(b.min.x) + 1) *
                static_cast<double>(row_of(b.max.y) - row_of(b.min.y) + 1);
     }
@@ -226,7 +228,7 @@ class Checker {
         resolution_(resolution),
         out_(out),
         items_(collect(geometry, resolution)),
-        grid_(bounds(domain, geometry), reaches(items_)) {
+        grid_(bounds(domain, geometry), items_) {
     index_incident_edges();
   }
 
@@ -260,13 +262,6 @@ class Checker {
       }
     }
     return items;
-  }
-
-  static std::vector<BoundingBox> reaches(const std::vector<Item>& items) {
-    std::vector<BoundingBox> result;
-    result.reserve(items.size());
-    for (const Item& item : items) result.push_back(item.reach);
-    return result;
   }
 
   static BoundingBox bounds(const Domain& domain,
