@@ -4,9 +4,10 @@
 //   bench_domain [--runs R] [--domain-only] [--poly FILE] COUNT...
 //
 // The polygon has COUNT vertices on the unit circle. Each figure is the median of R runs (default
-// 3); the runs of the counts alternate. --poly writes the polygon of the last count as a Triangle
-// .poly file instead, for the command-line tool.
-// --domain-only times repair and validation only.
+// 3); the runs of the counts alternate, and only the first run of each starts from a fresh heap,
+// as the command-line tool always does (`planemesh mesh POLY --refine none --verbose` gives those
+// figures). --domain-only times repair and validation only. --poly writes the polygon of the last
+// count as a Triangle .poly file instead.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -72,25 +73,26 @@ struct Figures {
   std::vector<std::string> stage_order;
 };
 
+// The pipeline runs first: repair and validation free memory that a later run takes back without
+// the page faults of a fresh process, which at a million vertices cost a good part of the stage.
 void run_once(const Domain& domain, bool domain_only, Figures& figures) {
-  {
-    double start = cpu_seconds();
-    const planemesh::RepairResult repaired = planemesh::repair_domain(domain);
-    figures.repair.push_back(cpu_seconds() - start);
-    start = cpu_seconds();
-    const planemesh::DomainReport report = planemesh::validate(repaired.domain);
-    figures.validate.push_back(cpu_seconds() - start);
-    if (!report.ok()) std::fprintf(stderr, "bench_domain: the polygon is not valid\n");
+  if (!domain_only) {
+    planemesh::MeshOptions options;
+    options.refine.mode = planemesh::RefineMode::kNone;
+    const planemesh::MeshResult result = planemesh::generate(domain, options);
+    for (const planemesh::StageReport& stage : result.stages) {
+      auto& values = figures.stages[stage.stage];
+      if (values.empty()) figures.stage_order.push_back(stage.stage);
+      values.push_back(stage.cpu_seconds);
+    }
   }
-  if (domain_only) return;
-  planemesh::MeshOptions options;
-  options.refine.mode = planemesh::RefineMode::kNone;
-  const planemesh::MeshResult result = planemesh::generate(domain, options);
-  for (const planemesh::StageReport& stage : result.stages) {
-    auto& values = figures.stages[stage.stage];
-    if (values.empty()) figures.stage_order.push_back(stage.stage);
-    values.push_back(stage.cpu_seconds);
-  }
+  double start = cpu_seconds();
+  const planemesh::RepairResult repaired = planemesh::repair_domain(domain);
+  figures.repair.push_back(cpu_seconds() - start);
+  start = cpu_seconds();
+  const planemesh::DomainReport report = planemesh::validate(repaired.domain);
+  figures.validate.push_back(cpu_seconds() - start);
+  if (!report.ok()) std::fprintf(stderr, "bench_domain: the polygon is not valid\n");
 }
 
 }  // namespace
