@@ -42,6 +42,9 @@ struct EdgeSurvey {
   // Sub-edges the chords need to keep the faces (faithful.hpp); unlike `minimum`, no request
   // overrides it.
   std::uint64_t faces_minimum = 1;
+  // On a straight edge whose rounded nodes stray onto or across another edge: the most
+  // sub-edges that may keep the faces, halved until they do (one sub-edge is the edge itself).
+  std::optional<std::uint64_t> faces_maximum;
 };
 
 void check_options(const DiscretizeOptions& options) {
@@ -147,7 +150,7 @@ std::vector<EdgeSurvey> survey_edges(const Domain& domain, const Subdivision& su
     const double turning = detail::total_turning(geometry, domain.edges[e].shape);
     const Curve& c = geometry.curve;
     const detail::TieKey key = detail::tie_key(c.start(), c.end(), c.point(0.5));
-    EdgeSurvey s{e, std::move(geometry), weighted_length, turning, 1, key, 1};
+    EdgeSurvey s{e, std::move(geometry), weighted_length, turning, 1, key, 1, std::nullopt};
     s.minimum = edge_minimum(domain, s, options, room);
     surveys.push_back(std::move(s));
   }
@@ -155,7 +158,8 @@ std::vector<EdgeSurvey> survey_edges(const Domain& domain, const Subdivision& su
 }
 
 // Count mode: the minimums first when they fit in the request, the plain distribution otherwise;
-// the faces' minimums in any case.
+// the faces' minimums in any case. The straight edges held at a maximum keep it, and the others
+// share the rest.
 std::vector<std::uint64_t> counts_for_total(const Domain& domain,
                                             const std::vector<EdgeSurvey>& surveys,
                                             std::uint64_t requested, Discretization& result) {
@@ -167,11 +171,31 @@ std::vector<std::uint64_t> counts_for_total(const Domain& domain,
     }
     return {};
   }
+  std::uint64_t held_nodes = 0;
+  std::vector<std::size_t> shared;
+  for (std::size_t i = 0; i < surveys.size(); ++i) {
+    if (surveys[i].faces_maximum) {
+      held_nodes += *surveys[i].faces_maximum - 1;
+    } else {
+      shared.push_back(i);
+    }
+  }
+  if (shared.empty() && held_nodes < requested) {
+    const EdgeSurvey& s = surveys.front();
+    throw Error(ErrorCode::kDegenerate,
+                "boundary_nodes = " + std::to_string(requested) +
+                    " cannot be placed: " + detail::edge_label(domain, s.edge) +
+                    " and every other edge run within rounding of another edge, so that nodes "
+                    "rounded to doubles on them would land on or across it; request at most " +
+                    std::to_string(held_nodes) + " boundary nodes or give a size");
+  }
+  // Halving the held edges never adds nodes, so the rest fits in what is left.
+  requested -= std::min(requested, held_nodes);
   std::uint64_t needed = 0;
   std::uint64_t kept = 0;
-  std::size_t largest = 0;
-  std::size_t widest = 0;
-  for (std::size_t i = 0; i < surveys.size(); ++i) {
+  std::size_t largest = shared.front();
+  std::size_t widest = shared.front();
+  for (const std::size_t i : shared) {
     needed += std::max(surveys[i].minimum, surveys[i].faces_minimum) - 1;
     kept += surveys[i].faces_minimum - 1;
     if (surveys[i].minimum > surveys[largest].minimum) largest = i;
@@ -179,7 +203,7 @@ std::vector<std::uint64_t> counts_for_total(const Domain& domain,
   }
   if (kept > requested) {
     throw Error(ErrorCode::kInvalidInput,
-                "boundary_nodes = " + std::to_string(requested) +
+                "boundary_nodes = " + std::to_string(requested + held_nodes) +
                     " is too few to keep the faces of the domain: " +
                     detail::edge_label(domain, surveys[widest].edge) +
                     " needs more new nodes, or its chords cut across other edges or pass on the "
@@ -197,14 +221,20 @@ std::vector<std::uint64_t> counts_for_total(const Domain& domain,
              " nodes, or relax max_turn_degrees (0 disables it) or max_chord_deviation"});
   }
   std::vector<detail::AllocationItem> items;
-  items.reserve(surveys.size());
-  for (const EdgeSurvey& s : surveys) {
+  items.reserve(shared.size());
+  for (const std::size_t i : shared) {
+    const EdgeSurvey& s = surveys[i];
     items.push_back(
         {s.weighted_length, fits ? std::max(s.minimum, s.faces_minimum) : s.faces_minimum, s.key});
   }
   detail::Allocation allocation = detail::allocate_sub_edges(items, requested);
   result.size = allocation.average;
-  return std::move(allocation.sub_edges);
+  std::vector<std::uint64_t> counts(surveys.size(), 0);
+  for (std::size_t k = 0; k < shared.size(); ++k) counts[shared[k]] = allocation.sub_edges[k];
+  for (std::size_t i = 0; i < surveys.size(); ++i) {
+    if (surveys[i].faces_maximum) counts[i] = *surveys[i].faces_maximum;
+  }
+  return counts;
 }
 
 double default_size(const std::vector<EdgeSurvey>& surveys, Discretization& result) {
@@ -239,7 +269,9 @@ std::vector<std::uint64_t> counts_for_size(const std::vector<EdgeSurvey>& survey
   for (const EdgeSurvey& s : surveys) {
     const double ideal = std::ceil(s.weighted_length / size * (1.0 - detail::kCountSlack));
     const double count =
-        std::max({static_cast<double>(std::max(s.minimum, s.faces_minimum)), ideal, 1.0});
+        s.faces_maximum
+            ? static_cast<double>(*s.faces_maximum)
+            : std::max({static_cast<double>(std::max(s.minimum, s.faces_minimum)), ideal, 1.0});
     new_nodes += count - 1.0;
     if (new_nodes > static_cast<double>(room)) {
       limit_reached(
@@ -373,9 +405,10 @@ Discretization discretize(const Domain& domain, const Subdivision& subdivision,
   check_options(options);
   check_inputs(domain, subdivision, options);
   std::vector<EdgeSurvey> surveys = survey_edges(domain, subdivision, options);
-  // Shorter sub-edges have tighter caps, so raising the counts of the edges whose chords lose
-  // the faces ends once the caps are clear of everything else; doubling keeps the rounds few.
-  // Each round ends here or raises a count, which the node limit or the request bounds.
+  // Shorter sub-edges have tighter caps, so raising the counts of the curved edges whose chords
+  // lose the faces ends once the caps are clear of everything else; doubling keeps the rounds
+  // few. A straight edge's strips vanish at one sub-edge, so its count is halved instead. Each
+  // round ends here, raises a count, which the node limit or the request bounds, or halves one.
   for (;;) {
     Discretization result;
     result.edges.resize(domain.edges.size());
@@ -399,8 +432,13 @@ Discretization discretize(const Domain& domain, const Subdivision& subdivision,
       return result;
     }
     for (std::size_t i = 0; i < surveys.size(); ++i) {
-      if (std::binary_search(unfaithful.begin(), unfaithful.end(), surveys[i].edge))
-        surveys[i].faces_minimum = 2 * counts[i];
+      EdgeSurvey& s = surveys[i];
+      if (!std::binary_search(unfaithful.begin(), unfaithful.end(), s.edge)) continue;
+      if (s.geometry.curve.is_straight()) {
+        s.faces_maximum = std::max<std::uint64_t>(1, counts[i] / 2);
+      } else {
+        s.faces_minimum = 2 * counts[i];
+      }
     }
   }
 }

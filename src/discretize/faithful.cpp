@@ -7,11 +7,23 @@
 //
 // A chord that shares an end v with a cap meets the cap's hull at v only when it leaves v
 // outside the hull's corner at v. Two chords with both ends in common are the same chord.
+//
+// A straight edge's new nodes are its points rounded to doubles, up to an ulp or two off the
+// edge. Where another edge runs within a few ulps of it (a vertex an ulp off an edge, two edges
+// meeting at a tiny angle), the rounded nodes can land on the other edge's chords or across
+// them. So the sub-edges of a straight edge with a node off its line get a cap too: the strip
+// between the line and the chord over the chord's extent along the edge's main axis. Moving each
+// point of the edge across the main axis onto the chords sweeps exactly these strips, so when
+// none holds another edge's node or meets another chord, the chords keep the faces. The strip's
+// box is the chord's widened by a bound on the rounding, and its hull is the chord alone: a chord
+// that enters the strip without meeting the chord or ending inside crosses the edge itself,
+// which its own edge's caps see.
 #include "discretize/faithful.hpp"
 
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <span>
@@ -29,6 +41,7 @@ struct Cap {
   std::uint32_t segment = 0;
   std::uint32_t first_point = 0;  // its hull in CapSet::points
   std::uint32_t point_count = 0;
+  bool straight = false;  // a strip of a straight edge: the hull is its chord
 };
 
 // The hulls of all caps in one array: a million arcs would otherwise spend their time in the
@@ -77,6 +90,36 @@ void add_cap(const Curve& curve, const BoundarySegment& s, std::uint32_t segment
                        static_cast<std::uint32_t>(points.size())});
   caps.points.insert(caps.points.end(), points.begin(), points.end());
   caps.boxes.push_back(box_of(points));
+}
+
+// The strip of a straight sub-edge: a box around its chord wide enough for the rounding of its
+// ends off the edge (a few ulps of the edge's largest coordinate, or of the smallest subnormal).
+void add_strip(const Discretization& result, std::uint32_t segment, double magnitude,
+               CapSet& caps) {
+  const BoundarySegment& s = result.segments[segment];
+  const Point a = result.nodes[s.first].position;
+  const Point b = result.nodes[s.second].position;
+  constexpr double kRoundingUlps = 16.0;
+  const double margin = kRoundingUlps * std::numeric_limits<double>::epsilon() * magnitude +
+                        kRoundingUlps * std::numeric_limits<double>::denorm_min();
+  const BoundingBox chord = box_of_segment(a, b);
+  caps.caps.push_back(
+      {segment, static_cast<std::uint32_t>(caps.points.size()), 2, /*straight=*/true});
+  caps.points.push_back(a);
+  caps.points.push_back(b);
+  caps.boxes.push_back(
+      {{chord.min.x - margin, chord.min.y - margin}, {chord.max.x + margin, chord.max.y + margin}});
+}
+
+// p lies in the closed strip between the line from `start` to `end` and the chord ab, over the
+// chord's extent along the line's main axis.
+bool strip_holds(Point start, Point end, Point a, Point b, Point p) {
+  const bool along_x = std::abs(end.x - start.x) >= std::abs(end.y - start.y);
+  const double u = along_x ? p.x : p.y;
+  const double ua = along_x ? a.x : a.y;
+  const double ub = along_x ? b.x : b.y;
+  if (u < std::min(ua, ub) || u > std::max(ua, ub)) return false;
+  return turn(start, end, p) * turn(a, b, p) <= 0;
 }
 
 // The closed convex polygon `hull` (counter-clockwise, as convex_hull returns it) holds p.
@@ -190,15 +233,27 @@ void for_each_meeting_pair(const BoxTree& a, const BoxTree& b, Visit&& visit) {
 
 std::vector<EdgeId> edges_with_unfaithful_chords(const Domain& domain,
                                                  const Discretization& result) {
+  // An edge whose chords may stray from it: a curve, or a straight edge with a node off its
+  // line. Only these get caps, and only these are raised or lowered.
   std::vector<bool> curved(result.edges.size(), false);
+  std::vector<bool> off_line(result.edges.size(), false);
   std::vector<Curve> curves;
   std::size_t cap_count = 0;
   for (EdgeId e = 0; e < result.edges.size(); ++e) {
-    if (!result.edges[e].discretized) continue;
+    const EdgeDiscretization& record = result.edges[e];
+    if (!record.discretized) continue;
     Curve curve = domain.curve(e);
-    if (curve.is_straight()) continue;
+    if (curve.is_straight()) {
+      const Point start = domain.vertices[domain.edges[e].first].position;
+      const Point end = domain.vertices[domain.edges[e].second].position;
+      for (std::uint32_t k = 0; k < record.new_nodes && !off_line[e]; ++k) {
+        off_line[e] = turn(start, end, result.nodes[record.first_node + k].position) != 0;
+      }
+      if (off_line[e]) cap_count += record.new_nodes + 1;
+      continue;
+    }
     curved[e] = true;
-    cap_count += result.edges[e].new_nodes + 1;
+    cap_count += record.new_nodes + 1;
     curves.push_back(std::move(curve));
   }
   if (cap_count == 0) return {};
@@ -208,15 +263,24 @@ std::vector<EdgeId> edges_with_unfaithful_chords(const Domain& domain,
   caps.points.reserve(3 * cap_count);
   auto curve = curves.begin();
   for (EdgeId e = 0; e < result.edges.size(); ++e) {
-    if (!curved[e]) continue;
+    if (!curved[e] && !off_line[e]) continue;
     const EdgeDiscretization& record = result.edges[e];
-    for (std::uint32_t k = record.first_segment; k <= record.first_segment + record.new_nodes;
-         ++k) {
+    const std::uint32_t last = record.first_segment + record.new_nodes;
+    if (off_line[e]) {
+      const Point start = domain.vertices[domain.edges[e].first].position;
+      const Point end = domain.vertices[domain.edges[e].second].position;
+      const double magnitude =
+          std::max({std::abs(start.x), std::abs(start.y), std::abs(end.x), std::abs(end.y)});
+      for (std::uint32_t k = record.first_segment; k <= last; ++k) {
+        add_strip(result, k, magnitude, caps);
+      }
+      continue;
+    }
+    for (std::uint32_t k = record.first_segment; k <= last; ++k) {
       add_cap(*curve, result.segments[k], k, caps);
     }
     ++curve;
   }
-
   // The chords, then the nodes at the end of no segment (isolated vertices, vertices of edges
   // that are not discretised), which no chord's box brings to the caps.
   LargeArray<BoundingBox> probes;
@@ -236,11 +300,26 @@ std::vector<EdgeId> edges_with_unfaithful_chords(const Domain& domain,
   }
 
   std::vector<bool> unfaithful(result.edges.size(), false);
+  const auto may_stray = [&](EdgeId e) { return e != kInvalid && (curved[e] || off_line[e]); };
   const auto test_node = [&](std::uint32_t node, std::size_t c) {
     const BoundarySegment& s = result.segments[caps.caps[c].segment];
     if (node == s.first || node == s.second || unfaithful[s.edge]) return;
     const Point p = result.nodes[node].position;
-    if (inside(caps.boxes[c], p) && hull_holds(caps.hull(c), p)) unfaithful[s.edge] = true;
+    if (!inside(caps.boxes[c], p)) return;
+    if (!caps.caps[c].straight) {
+      if (hull_holds(caps.hull(c), p)) unfaithful[s.edge] = true;
+      return;
+    }
+    // The edge's own nodes and end vertices lie on its strips by construction.
+    const DomainEdge& edge = domain.edges[s.edge];
+    if (result.nodes[node].edge == s.edge || node == edge.first || node == edge.second) return;
+    const std::span<const Point> chord = caps.hull(c);
+    if (!strip_holds(domain.vertices[edge.first].position, domain.vertices[edge.second].position,
+                     chord[0], chord[1], p)) {
+      return;
+    }
+    unfaithful[s.edge] = true;
+    if (may_stray(result.nodes[node].edge)) unfaithful[result.nodes[node].edge] = true;
   };
   const auto test_chord = [&](std::uint32_t j, std::size_t c) {
     const BoundarySegment& chord = result.segments[j];
@@ -264,9 +343,9 @@ std::vector<EdgeId> edges_with_unfaithful_chords(const Domain& domain,
       meets = segment_meets_hull(a, b, hull);
     }
     if (!meets) return;
-    // Either chord may be the one that cuts across the other's curve.
+    // Either chord may be the one that cuts across the other's curve or line.
     unfaithful[s.edge] = true;
-    if (curved[chord.edge]) unfaithful[chord.edge] = true;
+    if (may_stray(chord.edge)) unfaithful[chord.edge] = true;
   };
   const std::size_t chords = result.segments.size();
   const BoxTree probe_tree(probes);

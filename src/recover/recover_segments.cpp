@@ -4,7 +4,10 @@
 //
 // Split (Fig. 15): the midpoint is computed on the segment's curve at the mean parameter, located
 // by walking from the segment's first vertex along the chord, and inserted by constrained
-// Delaunay insertion. Each half goes back on the work stack.
+// Delaunay insertion. Each half goes back on the work stack. The midpoint is rounded to doubles:
+// where another boundary edge runs within an ulp or two of the curve, it can land on a node or
+// on a constrained edge, and its halves would run along or across that edge. Such a segment is
+// recovered by swaps instead, which keeps its chord and so needs no new point.
 //
 // Swap (Fig. 16): the edges crossing the segment are collected by walking from its first vertex
 // and queued; the first queued edge is flipped when its quadrilateral is strictly convex (else it
@@ -161,13 +164,18 @@ void recover_by_swaps(Triangulation& mesh, const ConstraintSegment& s, RecoveryS
   }
 }
 
-// Adds the midpoint of s on its curve; returns the new vertex.
+// The point at `where` is a vertex or lies on a constrained edge.
+bool on_boundary(const Triangulation& mesh, const Location& where) {
+  if (where.kind == LocationKind::kOnVertex) return true;
+  return where.kind == LocationKind::kOnEdge &&
+         mesh.is_constrained(half_edge(where.triangle, where.local));
+}
+
+// Adds the point m of s (its midpoint on the curve, located at `where`); returns the new vertex.
 VertexId split_segment(Triangulation& mesh, PointInserter& inserter, const ConstraintSegment& s,
-                       const CurvePointFunction& curve_point, double s_mid, std::uint64_t& steps) {
-  const Point m = curve_point(s, s_mid);
+                       Point m, const Location& where) {
   const double weight = std::sqrt(mesh.weight(s.a) * mesh.weight(s.b));
   const VertexId v = mesh.add_vertex(m, weight, kVertexBoundary);
-  const Location where = locate_from_vertex(mesh, s.a, m, steps);
   const InsertOutcome outcome = inserter.insert(v, where);
   if (outcome.duplicate_of != kInvalid) throw_through_vertex(mesh, s, outcome.duplicate_of);
   if (outcome.split_a != kInvalid) throw_crossing(mesh, s, outcome.split_a, outcome.split_b);
@@ -241,11 +249,18 @@ RecoveryStats recover_segments(Triangulation& mesh, std::vector<ConstraintSegmen
                                                     std::to_string(work.depth) + " splits");
         }
         const double s_mid = 0.5 * (s.s_a + s.s_b);
-        const VertexId m = split_segment(mesh, inserter, s, curve_point, s_mid, steps);
-        ++stats.inserted_nodes;
-        stack.push_back({{m, s.b, s.edge, s_mid, s.s_b}, work.depth + 1});
-        stack.push_back({{s.a, m, s.edge, s.s_a, s_mid}, work.depth + 1});
-        continue;
+        const Point mid = curve_point(s, s_mid);
+        const Location where = locate_from_vertex(mesh, s.a, mid, steps);
+        if (on_boundary(mesh, where)) {
+          recover_by_swaps(mesh, s, stats, touched, recovered.size(), monitor);
+          h = find_half_edge(mesh, s.a, s.b);
+        } else {
+          const VertexId m = split_segment(mesh, inserter, s, mid, where);
+          ++stats.inserted_nodes;
+          stack.push_back({{m, s.b, s.edge, s_mid, s.s_b}, work.depth + 1});
+          stack.push_back({{s.a, m, s.edge, s.s_a, s_mid}, work.depth + 1});
+          continue;
+        }
       }
     }
     if (h == kInvalid)
