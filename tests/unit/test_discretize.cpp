@@ -13,6 +13,7 @@
 #include "planemesh/discretize.hpp"
 #include "planemesh/domain.hpp"
 #include "planemesh/error.hpp"
+#include "planemesh/predicates.hpp"
 #include "support/test_support.hpp"
 
 namespace planemesh {
@@ -718,6 +719,80 @@ TEST(Discretize, ArcAroundOtherVerticesGetsNodesUntilItsChordsKeepTheFace) {
   ASSERT_EQ(result.diagnostics.size(), 1u);
   EXPECT_NE(result.diagnostics[0].message.find("edge 3"), std::string::npos)
       << result.diagnostics[0].message;
+}
+
+// The closed chords of two segments have a point in common other than a shared end node, or a
+// node lies on a chord it does not end: the chords then bound other faces than the edges.
+bool chords_touch(const Discretization& result, const BoundarySegment& s,
+                  const BoundarySegment& t) {
+  const auto position = [&](std::uint32_t node) { return result.nodes[node].position; };
+  const auto on = [&](std::uint32_t node, const BoundarySegment& chord) {
+    const Point p = position(node);
+    const Point a = position(chord.first);
+    const Point b = position(chord.second);
+    return node != chord.first && node != chord.second && orient2d(a, b, p) == Sign::kZero &&
+           std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= p.y &&
+           p.y <= std::max(a.y, b.y);
+  };
+  if (on(t.first, s) || on(t.second, s) || on(s.first, t) || on(s.second, t)) return true;
+  const bool shared =
+      s.first == t.first || s.first == t.second || s.second == t.first || s.second == t.second;
+  if (shared) return false;
+  const auto side = [&](const BoundarySegment& chord, std::uint32_t node) {
+    return static_cast<int>(
+        orient2d(position(chord.first), position(chord.second), position(node)));
+  };
+  return side(s, t.first) * side(s, t.second) < 0 && side(t, s.first) * side(t, s.second) < 0;
+}
+
+// A quadrilateral whose vertex (x + 1 ulp, 0) lies just right of the vertical edge from (x, 1)
+// down to (x, -2), x = offset - 1.5: the face holds a sliver an ulp wide between that edge and
+// the edge from the vertex up to (x, 1). Nodes on the slanted edge, rounded to doubles,
+// land on the vertical line, on the vertical edge's nodes and chords.
+Domain near_overlapping_edges(double offset) {
+  const double x = offset - 1.5;
+  const double off = std::nextafter(x, 1e300);
+  Domain d;
+  const VertexId low = d.add_vertex({x, -2});
+  const VertexId right = d.add_vertex({offset + 1, -2});
+  const VertexId sliver = d.add_vertex({off, 0});
+  const VertexId high = d.add_vertex({x, 1});
+  d.add_edge(low, right);
+  d.add_edge(right, sliver);
+  d.add_edge(sliver, high);
+  d.add_edge(high, low);
+  return d;
+}
+
+TEST(Discretize, StraightEdgesWithinUlpsOfEachOtherKeepTheirChordsApart) {
+  for (const double offset : {0.0, 1e6}) {
+    const Domain d = near_overlapping_edges(offset);
+    for (const bool by_count : {false, true}) {
+      DiscretizeOptions options;
+      if (by_count) {
+        options.boundary_nodes = 40;
+      } else {
+        options.size = 0.2;
+      }
+      const Discretization result = discretize(d, options);
+      expect_consistent(d, result);
+      if (by_count) {
+        EXPECT_EQ(result.nodes.size(), d.vertices.size() + 40);
+      }
+      // At 0 the vertical edge's nodes are exact and it keeps them: only the slanted one is
+      // thinned. At 1e6 the interpolation rounds them too.
+      if (offset == 0.0) {
+        EXPECT_GE(result.edges[3].new_nodes, 10u);
+        EXPECT_LT(result.edges[2].new_nodes, 3u);
+      }
+      for (std::size_t i = 0; i < result.segments.size(); ++i) {
+        for (std::size_t j = i + 1; j < result.segments.size(); ++j) {
+          EXPECT_FALSE(chords_touch(result, result.segments[i], result.segments[j]))
+              << "offset " << offset << ", segments " << i << " and " << j;
+        }
+      }
+    }
+  }
 }
 
 TEST(Discretize, LensArcGetsANodeEvenWhenTheCountGivesItNone) {

@@ -141,5 +141,30 @@ TEST(RecoveryBySplit, InsertsNodesOnTheCurveNotTheChord) {
   }
 }
 
+TEST(RecoveryBySplit, MidpointOnAConstrainedEdgeIsNotInsertedAndTheSegmentIsSwappedIn) {
+  // Segment 0-1 along y = 0 is missing: the edge between (0, 0.05) and (0, -0.05) crosses it.
+  // Its curve's midpoint (0, 1) stands for a point rounded onto another boundary edge: it lies
+  // on the constrained segment 2-4 up the y axis. Inserted, it would split that segment and
+  // join it to 0-1; the segment is recovered by flips instead, with no new node.
+  Scene s = triangulate({{-1, 0}, {1, 0}, {0, 0.05}, {0, -0.05}, {0, 3}, {0, -3}});
+  s.segments = {{2, 4, 1, 0.0, 1.0}, {0, 1, 0, 0.0, 1.0}};
+  const Triangulation& mesh = s.mesh;
+  auto curve = [&](const ConstraintSegment& seg, double t) {
+    return seg.edge == 0 && t == 0.5 ? Point{0, 1} : chord_point(mesh, seg, t);
+  };
+  const std::size_t before = s.mesh.vertex_count();
+  const RecoveryStats stats =
+      recover_segments(s.mesh, s.segments, curve, {RecoveryMethod::kSplit, 40});
+  EXPECT_EQ(stats.missing, 1u);
+  EXPECT_EQ(stats.inserted_nodes, 0u);
+  EXPECT_EQ(s.mesh.vertex_count(), before);
+  for (const auto& seg : s.segments) {
+    const HalfEdge h = find_half_edge(s.mesh, seg.a, seg.b);
+    ASSERT_NE(h, kInvalid) << "segment " << seg.a << "-" << seg.b << " missing";
+    EXPECT_TRUE(s.mesh.is_constrained(h));
+  }
+  testing::expect_valid(s.mesh, DelaunayCheck::kConstrained);
+}
+
 }  // namespace
 }  // namespace planemesh
