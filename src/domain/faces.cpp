@@ -10,7 +10,8 @@
 //    its twin in that order; following successors gives the boundary cycles.
 // 3. Per connected part of the graph, the cycle with the smallest signed area (curve integrals
 //    by quadrature, relative to a vertex of the part to limit rounding) is its outer boundary,
-//    the others are bounded faces.
+//    the others are bounded faces. A part of straight edges is decided exactly instead: its
+//    outer cycle leaves its lowest vertex along the last half-edge in counter-clockwise order.
 // 4. Each part is placed in the innermost bounded face of another part that holds one of its
 //    vertices; isolated vertices and region seeds are placed the same way. Point location is a
 //    winding number over the chords of edge pieces: a piece and its chord wind the same way
@@ -198,10 +199,36 @@ class FaceBuilder {
       }
       cycle.box = box_of(corners);
     }
-    for (Component& c : components_) {
-      c.outer = *std::min_element(
-          c.cycles.begin(), c.cycles.end(),
-          [&](std::uint32_t a, std::uint32_t b) { return cycles_[a].area < cycles_[b].area; });
+    // A part of straight edges has its lowest (then leftmost) vertex on its outer boundary, and
+    // the outer face in the corner below it, between its last and first outgoing half-edge: the
+    // cycle leaving along the last one is the outer one. This is exact, where the areas of a
+    // sliver a few ulps wide may come out with the wrong signs.
+    const std::size_t parts = components_.size();
+    std::vector<bool> straight(parts, true);
+    std::vector<VertexId> lowest(parts, kInvalid);
+    for (EdgeId e = 0; e < domain_.edges.size(); ++e) {
+      if (!geometry(e).curve.is_straight()) straight[component_of_[domain_.edges[e].first]] = false;
+    }
+    for (VertexId v = 0; v < domain_.vertices.size(); ++v) {
+      if (component_of_[v] == kInvalid) continue;
+      VertexId& low = lowest[component_of_[v]];
+      const Point p = domain_.vertices[v].position;
+      if (low == kInvalid) {
+        low = v;
+        continue;
+      }
+      const Point q = domain_.vertices[low].position;
+      if (p.y < q.y || (p.y == q.y && p.x < q.x)) low = v;
+    }
+    for (std::size_t k = 0; k < parts; ++k) {
+      Component& c = components_[k];
+      if (straight[k]) {
+        c.outer = cycle_of_[outgoing_[lowest[k]].back()];
+      } else {
+        c.outer = *std::min_element(
+            c.cycles.begin(), c.cycles.end(),
+            [&](std::uint32_t a, std::uint32_t b) { return cycles_[a].area < cycles_[b].area; });
+      }
       c.box = cycles_[c.outer].box;
     }
   }

@@ -649,6 +649,40 @@ TEST(Faces, OrderAroundAVertexFollowsTangentsNotChords) {
   EXPECT_EQ(s.faces[1].loops[0], (Loop{{0, Side::kLeft}, {1, Side::kLeft}, {2, Side::kLeft}}));
 }
 
+TEST(Faces, SliverTriangleAnUlpWideIsBoundedOnTheSideItsCornersTurnTo) {
+  // Two vertices an ulp apart and a third far off: the triangle's area is far below the
+  // rounding of the area integrals taken from the far vertex, so only exact orientation tells
+  // inside from outside.
+  const double x = std::ldexp(1.0, -19);
+  for (const bool counter_clockwise : {true, false}) {
+    Domain d;
+    const VertexId far = d.add_vertex({-4 * x, -4 * x});
+    const VertexId near = d.add_vertex({x, 0});
+    const VertexId next = d.add_vertex({std::nextafter(x, 1.0), 0});
+    if (counter_clockwise) {
+      d.add_edge(near, far, StraightShape{}, FilledSide::kUnspecified);
+      d.add_edge(far, next, StraightShape{}, FilledSide::kUnspecified);
+      d.add_edge(next, near, StraightShape{}, FilledSide::kUnspecified);
+    } else {
+      d.add_edge(near, next, StraightShape{}, FilledSide::kUnspecified);
+      d.add_edge(next, far, StraightShape{}, FilledSide::kUnspecified);
+      d.add_edge(far, near, StraightShape{}, FilledSide::kUnspecified);
+    }
+    const DomainReport report = validate(d);
+    ASSERT_TRUE(report.violations.empty()) << all_messages(report);
+    const Subdivision& s = *report.subdivision;
+    ASSERT_EQ(s.faces.size(), 2u);
+    EXPECT_FALSE(s.faces[0].bounded);
+    EXPECT_TRUE(s.faces[1].bounded);
+    const Side inside = counter_clockwise ? Side::kLeft : Side::kRight;
+    const Side outside = counter_clockwise ? Side::kRight : Side::kLeft;
+    for (EdgeId e = 0; e < 3; ++e) {
+      EXPECT_EQ(s.face(e, inside), 1u) << "edge " << e << (counter_clockwise ? " ccw" : " cw");
+      EXPECT_EQ(s.face(e, outside), 0u) << "edge " << e << (counter_clockwise ? " ccw" : " cw");
+    }
+  }
+}
+
 // --- the shared corpus ----------------------------------------------------------------------
 
 Domain domain_of(const io::PolyFile& poly) {
