@@ -389,6 +389,23 @@ void report(const Domain& domain, const DiscretizeOptions& options,
     if (raised.size() > kNamed) message += ", ...";
     result.diagnostics.push_back({Diagnostic::Level::kNote, message});
   }
+  std::vector<const EdgeSurvey*> lowered;
+  for (const EdgeSurvey& s : surveys) {
+    if (s.faces_maximum) lowered.push_back(&s);
+  }
+  if (!lowered.empty()) {
+    std::string message =
+        std::to_string(lowered.size()) +
+        (lowered.size() == 1 ? " straight edge gets" : " straight edges get") +
+        " fewer sub-edges than asked for, because it runs within rounding of another edge and "
+        "nodes rounded to doubles on it would land on or across that edge: ";
+    for (std::size_t i = 0; i < std::min(lowered.size(), kNamed); ++i) {
+      message += (i > 0 ? ", " : "") + detail::edge_label(domain, lowered[i]->edge) + " at most " +
+                 std::to_string(*lowered[i]->faces_maximum);
+    }
+    if (lowered.size() > kNamed) message += ", ...";
+    result.diagnostics.push_back({Diagnostic::Level::kNote, message});
+  }
   if (options.max_chord_deviation && result.max_chord_deviation > *options.max_chord_deviation) {
     result.diagnostics.push_back(
         {Diagnostic::Level::kWarning,
