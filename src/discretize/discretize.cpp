@@ -305,7 +305,9 @@ double place_edge(const Domain& domain, const EdgeSurvey& survey, std::uint64_t 
     const double s = parameters[k];
     const bool last = k == sub_edges;
     const Point p = last ? curve.end() : curve.point(s);
-    if (!(s > parameters[k - 1]) || p == previous_point) too_close(domain, survey, sub_edges - 1);
+    // A node rounded onto the edge's far vertex is as bad as one onto the previous node.
+    if (!(s > parameters[k - 1]) || p == previous_point || (!last && p == curve.end()))
+      too_close(domain, survey, sub_edges - 1);
     const auto node = last ? static_cast<std::uint32_t>(edge.second)
                            : static_cast<std::uint32_t>(result.nodes.size());
     if (!last) result.nodes.push_back({p, grading.node_weight(k), kInvalid, survey.edge, s});

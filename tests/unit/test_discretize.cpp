@@ -795,6 +795,23 @@ TEST(Discretize, StraightEdgesWithinUlpsOfEachOtherKeepTheirChordsApart) {
   }
 }
 
+TEST(Discretize, NodesRoundedOntoTheFarVertexAreRefused) {
+  // Near 1e6 the two slanted sides are within rounding of the vertices an ulp apart at the top
+  // left, so they keep no new node; the two requested nodes go to the side an ulp long, where
+  // they would round onto its end vertices (the weight only makes the allocation reach it).
+  const double top = 1000128.0;
+  Domain d;
+  const VertexId below = d.add_vertex({999872.0, std::nextafter(top, 0.0)});
+  const VertexId right = d.add_vertex({1000064.0, 999872.0});
+  const VertexId above = d.add_vertex({999872.0, top}, 2.0);
+  d.add_edge(below, right, StraightShape{}, FilledSide::kUnspecified);
+  d.add_edge(right, above, StraightShape{}, FilledSide::kUnspecified);
+  d.add_edge(above, below, StraightShape{}, FilledSide::kUnspecified);
+  EXPECT_EQ(error_of(d, count(2)), ErrorCode::kDegenerate);
+  const Discretization result = discretize(d, count(0));
+  expect_consistent(d, result);
+}
+
 TEST(Discretize, LensArcGetsANodeEvenWhenTheCountGivesItNone) {
   // A 10 x 10 square with a lens-shaped hole: a straight edge and an arc between the same two
   // vertices. One node would go to a long side of the square, leaving the arc's chord on top of
