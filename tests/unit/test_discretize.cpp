@@ -962,8 +962,9 @@ TEST(Discretize, AMillionBoundaryNodesTakeWellUnderASecond) {
       square, arcs, many, spline);
   // Typically 0.15-0.25 s each (the first, which faults in fresh pages, up to twice that), the
   // arcs 0.4-0.5 s with the check that their chords keep the faces (a control hull per
-  // sub-edge, and arrays of fresh pages that slow down most when another test runs beside);
-  // the bounds leave room for a loaded machine.
+  // sub-edge, and arrays of fresh pages that slow down most when another test runs beside), the
+  // 100000-gon 0.3-0.5 s with the same check of its slanted sides (a strip per sub-edge whose
+  // rounded nodes leave the line); the bounds leave room for a loaded machine.
   if (kOptimized && !kSanitized) {
     EXPECT_LT(square, 1.0);
     EXPECT_LT(arcs, 3.0);
