@@ -78,6 +78,15 @@
 // nodes are redistributed to meet it, and when it alone needs more than N it is an error. A
 // note names the edges it raised.
 //
+// Maximum for the faces. The new nodes of a straight edge are rounded to doubles, up to an ulp or
+// two off its line; where another edge runs within that distance (a vertex an ulp off an edge),
+// they can land on or across the other edge's chords. So a straight edge with a node off its
+// line has caps too, the strips between its line and its chords over their extent along the
+// edge's main axis, tested the same way; an edge with a strip that is not clear gets half its
+// sub-edges (one sub-edge, the edge itself, is always clear) and the nodes are placed again. In
+// the count mode the edges so held keep their counts and the other edges share the rest of N;
+// when no other edge is left it is Error(kDegenerate). A note names the edges it lowered.
+//
 // Placement within an edge (Fig. 4): with n new nodes there are n + 1 sub-edges whose lengths
 // have the constant ratio q = (w0 / w1)^(1/n) from one to the next (w0 at the edge's first
 // vertex, w1 at its second), so the last is w0 / w1 times the first: the sub-edges are shorter
@@ -103,7 +112,8 @@
 // subdivision that does not belong to the domain, or nodes requested for a domain without a
 // discretised edge; Error(kLimitReached) before anything big is allocated when the total node count
 // would exceed max_nodes; Error(kDegenerate) when an edge cannot hold its nodes at distinct double
-// positions (an extreme weight ratio or count on a tiny edge).
+// positions (an extreme weight ratio or count on a tiny edge: a node rounded onto the previous one
+// or onto the edge's far vertex), or when the count mode's nodes find no edge that keeps them.
 #pragma once
 
 #include <cstddef>

@@ -12,12 +12,16 @@
 
 namespace planemesh::detail {
 
-// The curved edges with a sub-edge whose region between curve and chord (the cap) is not free:
+// The edges with a sub-edge whose region between curve and chord (the cap) is not free:
 // it holds a node other than the sub-edge's ends, or another sub-edge's chord meets it other
 // than at those ends. When no cap is, each curve can be moved onto its chords within its caps
 // without touching anything else, so the chords bound the same faces with the same nesting and
 // orientation. A cap is tested through the convex hull of its curve's control points, so the
-// answer is conservative; it tightens as the sub-edges get shorter. The edges come sorted.
+// answer is conservative; it tightens as the sub-edges get shorter. A straight edge whose nodes,
+// rounded to doubles, leave its line has caps too: the strips between line and chords, which
+// vanish when it keeps no new node. Only curved edges and such straight ones are named; another
+// edge's chord or node that meets their caps names its own edge too when it is one of them. The
+// edges come sorted.
 [[nodiscard]] std::vector<EdgeId> edges_with_unfaithful_chords(const Domain& domain,
                                                                const Discretization& result);
 
