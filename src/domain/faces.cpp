@@ -238,7 +238,7 @@ class FaceBuilder {
     for (std::size_t k = 0; k < parts; ++k) {
       Component& c = components_[k];
       if (straight[k]) {
-        c.outer = cycle_of_[outgoing_[lowest[k]].back()];
+        c.outer = cycle_of_[outgoing(lowest[k]).back()];
       } else {
         c.outer = *std::min_element(
             c.cycles.begin(), c.cycles.end(),
