@@ -721,6 +721,23 @@ class Refiner {
     return {curve.point(mid), mid, {}};
   }
 
+  // Whether p lies on the open segment of half-edge h or strictly inside one of the two
+  // triangles beside it: only then does inserting p make p an end of both halves without
+  // touching any other edge.
+  [[nodiscard]] bool within_segment_triangles(HalfEdge h, const Point& p) const {
+    const Point& a = mesh_.point(mesh_.origin(h));
+    const Point& b = mesh_.point(mesh_.destination(h));
+    const auto strictly_inside_beside = [&](HalfEdge side, const Point& from, const Point& to) {
+      if (side == kInvalid) return false;
+      const Point& c = mesh_.point(mesh_.apex(side));
+      return orient2d(to, c, p) == Sign::kPositive && orient2d(c, from, p) == Sign::kPositive;
+    };
+    const Sign side = orient2d(a, b, p);
+    if (side == Sign::kPositive) return strictly_inside_beside(h, a, b);
+    if (side == Sign::kNegative) return strictly_inside_beside(mesh_.twin(h), b, a);
+    return dot_sign(a, p, b) == Sign::kNegative;
+  }
+
   void split_segment(std::uint32_t index) {
     const ConstraintSegment s = boundary_.segments[index];
     const SplitPoint split = split_point(s);
@@ -732,10 +749,18 @@ class Refiner {
     }
     const HalfEdge h = find_half_edge(mesh_, s.a, s.b);
     if (h == kInvalid) throw Error(ErrorCode::kInternal, "a constraint segment is missing");
+    // A straight segment's midpoint rounded onto a node, onto another edge or beyond it: the
+    // segment is as short, or its neighbours as close, as the doubles allow there. (A curve's
+    // point may lie beyond the triangles beside its chord; its halves are recovered below.)
+    if (curves_[s.edge].is_straight() && !within_segment_triangles(h, split.position)) {
+      unsplittable_.insert(key);
+      return;
+    }
     mesh_.set_constrained(h, false);
     const Location where = locate_from_vertex(mesh_, s.a, split.position, steps_);
-    if (where.kind == LocationKind::kOnVertex) {
-      // Rounded onto a node: the segment is as short as the doubles allow near it.
+    if (where.kind == LocationKind::kOnVertex ||
+        (where.kind == LocationKind::kOnEdge &&
+         mesh_.is_constrained(half_edge(where.triangle, where.local)))) {
       mesh_.set_constrained(h, true);
       unsplittable_.insert(key);
       return;

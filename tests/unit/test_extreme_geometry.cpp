@@ -405,6 +405,27 @@ TEST(ExtremeGeometry, TinyInputAngles) {
   }
 }
 
+// A triangle near (1e6, 1e6) whose short side is one ulp long: its two long sides run within
+// rounding of each other, so midpoints of their segments round onto or across the other side.
+// Such a segment is left unsplit. The mesh is valid by the exact checks, but nodes rounded to
+// doubles are as far off their sides as the sliver is wide, so its area is not the domain's and
+// the shared checker's tolerances do not apply (docs/robustness.md).
+TEST(ExtremeGeometry, SliverOneUlpWideMeshesValidly) {
+  Domain domain;
+  domain.add_vertex({999872.0, 1000127.9999999999});
+  domain.add_vertex({1000064.0, 999872.0});
+  domain.add_vertex({999872.0, 1000128.0}, 2.0);
+  domain.add_edge(0, 1);
+  domain.add_edge(1, 2);
+  domain.add_edge(2, 0);
+  const MeshResult result = generate(domain);
+  const auto problems =
+      check_triangulation(rebuilt(result.mesh), {.delaunay = DelaunayCheck::kNone});
+  EXPECT_TRUE(problems.empty()) << problems.front();
+  EXPECT_GE(result.mesh.segments.size(), 3u);
+  EXPECT_GT(result.refinement.left_small_angle, 0u);
+}
+
 // Two holes in a unit square whose facing sides (0.02 long) or tips are 1e-6 apart, and a hole
 // whose side runs 1e-6 from the outer boundary.
 TEST(ExtremeGeometry, NearlyTouchingHoles) {
