@@ -8,8 +8,9 @@
 // 6th nodes of Triangle's -o2 .ele files. Mid-side nodes are ordinary points, numbered among
 // the corners: each right after the higher-numbered corner of its edge, the corners keeping
 // their order, so that a renumbered mesh keeps its band for 6-node elements too. Each segment
-// then carries the mid-side node of its edge. Writers reorder the nodes into each format's own convention.
-// A second-order mesh is final: renumber() and the other stages work on 3-node meshes only.
+// then carries the mid-side node of its edge. Writers reorder the nodes into each format's own
+// convention. A second-order mesh is final: renumber() and the other stages work on 3-node
+// meshes only, and apply_renumbering() moves its nodes, mid-side ones included.
 #pragma once
 
 #include <array>
