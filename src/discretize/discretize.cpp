@@ -301,12 +301,26 @@ double place_edge(const Domain& domain, const EdgeSurvey& survey, std::uint64_t 
   const Curve& curve = survey.geometry.curve;
   auto previous = static_cast<std::uint32_t>(edge.first);
   Point previous_point = curve.start();
+  // The rounded points of a straight edge need not follow their parameters: on an edge a few
+  // ulps long they can come out of order or on its first vertex. Its nodes must advance along
+  // its main axis, from the first vertex to the second.
+  const Point from = curve.start();
+  const Point to = curve.end();
+  const bool along_x = std::abs(to.x - from.x) >= std::abs(to.y - from.y);
+  const bool increasing = along_x ? to.x > from.x : to.y > from.y;
+  const auto advances = [&](Point before, Point after) {
+    const double u = along_x ? before.x : before.y;
+    const double v = along_x ? after.x : after.y;
+    return increasing ? v > u : v < u;
+  };
+  const bool straight = curve.is_straight();
   for (std::uint64_t k = 1; k <= sub_edges; ++k) {
     const double s = parameters[k];
     const bool last = k == sub_edges;
     const Point p = last ? curve.end() : curve.point(s);
     // A node rounded onto the edge's far vertex is as bad as one onto the previous node.
-    if (!(s > parameters[k - 1]) || p == previous_point || (!last && p == curve.end()))
+    if (!(s > parameters[k - 1]) || p == previous_point || (!last && p == curve.end()) ||
+        (straight && !advances(previous_point, p)))
       too_close(domain, survey, sub_edges - 1);
     const auto node = last ? static_cast<std::uint32_t>(edge.second)
                            : static_cast<std::uint32_t>(result.nodes.size());

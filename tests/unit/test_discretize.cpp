@@ -812,6 +812,27 @@ TEST(Discretize, NodesRoundedOntoTheFarVertexAreRefused) {
   expect_consistent(d, result);
 }
 
+TEST(Discretize, NodesOfAnEdgeAFewUlpsLongMustAdvanceAlongIt) {
+  // A sliver near (-7.5, -7.5): its first side is three ulps long, and the other two run within
+  // rounding of each other, so the four requested nodes all go to the short side. There,
+  // rounded, they came out out of order, one on the side's first vertex and two on one point.
+  Domain d;
+  const VertexId a = d.add_vertex({-7.5, -7.5});
+  const VertexId b = d.add_vertex({-7.5, -7.499999999999997}, 0.5);
+  const VertexId c = d.add_vertex({-7.500000000000003, -7.4999847412109375}, 2.0);
+  d.add_edge(a, b, StraightShape{}, FilledSide::kUnspecified);
+  d.add_edge(b, c, StraightShape{}, FilledSide::kUnspecified);
+  d.add_edge(c, a, StraightShape{}, FilledSide::kUnspecified);
+  EXPECT_EQ(error_of(d, count(4)), ErrorCode::kDegenerate);
+  for (std::size_t nodes = 0; nodes <= 4; ++nodes) {
+    try {
+      expect_consistent(d, discretize(d, count(nodes)));
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), ErrorCode::kDegenerate) << nodes << " nodes: " << e.what();
+    }
+  }
+}
+
 TEST(Discretize, LensArcGetsANodeEvenWhenTheCountGivesItNone) {
   // A 10 x 10 square with a lens-shaped hole: a straight edge and an arc between the same two
   // vertices. One node would go to a long side of the square, leaving the arc's chord on top of
