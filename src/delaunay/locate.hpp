@@ -24,6 +24,15 @@ struct Location {
 // negative): inside, on the one edge whose side is zero, or on the vertex two zeros meet at.
 [[nodiscard]] Location classify_inside(TriangleId t, const Sign (&side)[3]);
 
+// Whether a located point coincides with a vertex or lies on a constrained edge: inserting it
+// would not make it a free node.
+[[nodiscard]] inline bool on_vertex_or_constraint(const Triangulation& mesh,
+                                                  const Location& where) {
+  return where.kind == LocationKind::kOnVertex ||
+         (where.kind == LocationKind::kOnEdge &&
+          mesh.is_constrained(half_edge(where.triangle, where.local)));
+}
+
 // Walks from `start` toward p. In each triangle the exact orient2d tells which edges have p
 // strictly beyond them; when two do, the one whose outward normal at its midpoint points most
 // directly at p is crossed (the paper's choice; any of them is correct). On a Delaunay

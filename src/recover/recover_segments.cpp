@@ -165,13 +165,6 @@ void recover_by_swaps(Triangulation& mesh, const ConstraintSegment& s, RecoveryS
   }
 }
 
-// The point at `where` is a vertex or lies on a constrained edge.
-bool on_boundary(const Triangulation& mesh, const Location& where) {
-  if (where.kind == LocationKind::kOnVertex) return true;
-  return where.kind == LocationKind::kOnEdge &&
-         mesh.is_constrained(half_edge(where.triangle, where.local));
-}
-
 // Adds the point m of s (its midpoint on the curve, located at `where`); returns the new vertex.
 VertexId split_segment(Triangulation& mesh, PointInserter& inserter, const ConstraintSegment& s,
                        Point m, const Location& where) {
@@ -223,7 +216,7 @@ RecoveryStats recover_segments(Triangulation& mesh, std::vector<ConstraintSegmen
         const double s_mid = 0.5 * (s.s_a + s.s_b);
         const Point mid = curve_point(s, s_mid);
         const Location where = locate_from_vertex(mesh, s.a, mid, steps);
-        if (on_boundary(mesh, where)) {
+        if (on_vertex_or_constraint(mesh, where)) {
           recover_by_swaps(mesh, s, stats, touched, recovered.size(), monitor);
           h = find_half_edge(mesh, s.a, s.b);
         } else {

@@ -758,9 +758,7 @@ class Refiner {
     }
     mesh_.set_constrained(h, false);
     const Location where = locate_from_vertex(mesh_, s.a, split.position, steps_);
-    if (where.kind == LocationKind::kOnVertex ||
-        (where.kind == LocationKind::kOnEdge &&
-         mesh_.is_constrained(half_edge(where.triangle, where.local)))) {
+    if (on_vertex_or_constraint(mesh_, where)) {
       mesh_.set_constrained(h, true);
       unsplittable_.insert(key);
       return;
