@@ -59,18 +59,22 @@ Domain transformed(const Domain& domain, const Similarity& f) {
   return out;
 }
 
-void close_loop(Domain& domain, const std::vector<VertexId>& loop, FilledSide filled) {
-  for (std::size_t i = 0; i < loop.size(); ++i)
-    domain.add_edge(loop[i], loop[(i + 1) % loop.size()], StraightShape{}, filled);
+// Adds the points as vertices and the straight edges that close them into a loop, the filled
+// side on the left.
+void add_loop(Domain& domain, const std::vector<Point>& points) {
+  const auto first = static_cast<VertexId>(domain.vertices.size());
+  for (const Point& p : points) domain.add_vertex(p);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    domain.add_edge(first + static_cast<VertexId>(i),
+                    first + static_cast<VertexId>((i + 1) % points.size()), StraightShape{},
+                    FilledSide::kLeft);
+  }
 }
 
 // A 10 x 10 square with a hole of radius 1.5 bounded by two half circles (clockwise).
 Domain square_with_round_hole() {
   Domain d;
-  std::vector<VertexId> outer;
-  for (const Point p : {Point{0, 0}, Point{10, 0}, Point{10, 10}, Point{0, 10}})
-    outer.push_back(d.add_vertex(p));
-  close_loop(d, outer, FilledSide::kLeft);
+  add_loop(d, {Point{0, 0}, Point{10, 0}, Point{10, 10}, Point{0, 10}});
   const VertexId right = d.add_vertex({6.5, 5});
   const VertexId left = d.add_vertex({3.5, 5});
   d.add_edge(right, left, CircularArcShape{-1.0});
@@ -90,10 +94,7 @@ Domain two_subdomains_sharing_an_edge() {
   d.add_edge(b, f, StraightShape{}, FilledSide::kBoth);
   for (const auto& [from, to] : {std::pair{f, g}, {g, h}, {h, a}, {b, c}, {c, dd}, {dd, e}, {e, f}})
     d.add_edge(from, to);
-  std::vector<VertexId> hole;
-  for (const Point p : {Point{1, 2}, Point{1, 5}, Point{4, 5}, Point{4, 2}})
-    hole.push_back(d.add_vertex(p));
-  close_loop(d, hole, FilledSide::kLeft);
+  add_loop(d, {Point{1, 2}, Point{1, 5}, Point{4, 5}, Point{4, 2}});
   d.add_vertex({2.5, 6.5}, 2.0);
   d.regions.push_back({.seed = {9, 3}, .name = "right", .attribute = 2.0, .max_area = 0.5});
   return d;
@@ -105,11 +106,8 @@ Domain polygon_with_sharp_corner() {
   Domain d;
   const double angle = 5.0 * std::numbers::pi / 180.0;
   const Point tip{1, 2};
-  std::vector<VertexId> loop;
-  for (const Point p : {tip, Point{11, 2}, Point{12, 5},
-                        Point{tip.x + 10 * std::cos(angle), tip.y + 10 * std::sin(angle)}})
-    loop.push_back(d.add_vertex(p));
-  close_loop(d, loop, FilledSide::kLeft);
+  add_loop(d, {tip, Point{11, 2}, Point{12, 5},
+               Point{tip.x + 10 * std::cos(angle), tip.y + 10 * std::sin(angle)}});
   return d;
 }
 
@@ -134,13 +132,13 @@ std::size_t not_counter_clockwise(const Mesh& mesh) {
 // cocircular, and its constrained triangulation has no ties for a rounding to break.
 Domain irregular_heptagon() {
   Domain d;
-  std::vector<VertexId> loop;
+  std::vector<Point> loop;
   for (int i = 0; i < 7; ++i) {
     const double a = 2.0 * std::numbers::pi * i / 7 + 0.3 * std::sin(1.7 * i);
     const double r = 5.0 + 1.3 * std::cos(2.3 * i);
-    loop.push_back(d.add_vertex({6.0 + r * std::cos(a), 6.0 + r * std::sin(a)}));
+    loop.push_back({6.0 + r * std::cos(a), 6.0 + r * std::sin(a)});
   }
-  close_loop(d, loop, FilledSide::kLeft);
+  add_loop(d, loop);
   return d;
 }
 
@@ -366,10 +364,7 @@ Point on_grid(double x, double y) {
 // Straight edges and circular arcs: a square with a round hole.
 Domain grid_square_with_round_hole() {
   Domain d;
-  std::vector<VertexId> outer;
-  for (const Point p : {on_grid(0, 0), on_grid(10, 0), on_grid(10, 10), on_grid(0, 10)})
-    outer.push_back(d.add_vertex(p));
-  close_loop(d, outer, FilledSide::kLeft);
+  add_loop(d, {on_grid(0, 0), on_grid(10, 0), on_grid(10, 10), on_grid(0, 10)});
   const VertexId right = d.add_vertex(on_grid(6.5, 5));
   const VertexId left = d.add_vertex(on_grid(3.5, 5));
   d.add_edge(right, left, CircularArcShape{-1.0});
@@ -389,10 +384,7 @@ Domain grid_two_subdomains() {
   d.add_edge(b, f, StraightShape{}, FilledSide::kBoth);
   for (const auto& [from, to] : {std::pair{f, g}, {g, h}, {h, a}, {b, c}, {c, dd}, {dd, e}, {e, f}})
     d.add_edge(from, to);
-  std::vector<VertexId> hole;
-  for (const Point p : {on_grid(1, 2), on_grid(1, 5), on_grid(4, 5), on_grid(4, 2)})
-    hole.push_back(d.add_vertex(p));
-  close_loop(d, hole, FilledSide::kLeft);
+  add_loop(d, {on_grid(1, 2), on_grid(1, 5), on_grid(4, 5), on_grid(4, 2)});
   d.add_vertex(on_grid(2.5, 6.5), 2.0);
   d.regions.push_back(
       {.seed = on_grid(9, 3), .name = "right", .attribute = 2.0, .max_area = 0.5 * kGrid * kGrid});
@@ -402,10 +394,7 @@ Domain grid_two_subdomains() {
 // A tip of atan(0.875 / 10), 5 degrees, between two long edges.
 Domain grid_sharp_corner() {
   Domain d;
-  std::vector<VertexId> loop;
-  for (const Point p : {on_grid(1, 2), on_grid(11, 2), on_grid(12, 5), on_grid(11, 2.875)})
-    loop.push_back(d.add_vertex(p));
-  close_loop(d, loop, FilledSide::kLeft);
+  add_loop(d, {on_grid(1, 2), on_grid(11, 2), on_grid(12, 5), on_grid(11, 2.875)});
   return d;
 }
 
