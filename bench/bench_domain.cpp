@@ -1,9 +1,11 @@
 // CPU seconds of the domain stage (repair and validation) on polygons of many vertices, against
 // the stages that follow it when the polygon is meshed without refinement.
 //
-//   bench_domain [--runs R] [--domain-only] [--poly FILE] COUNT...
+//   bench_domain [--runs R] [--domain-only] [--shape circle|star|comb] [--poly FILE] COUNT...
 //
-// The polygon has COUNT vertices on the unit circle. Each figure is the median of R runs (default
+// The polygon has COUNT vertices: on the unit circle (circle), alternately on the unit circle and
+// on a circle of radius 0.01 (star), or at the tips and roots of unit-long teeth (comb). The edges
+// of a star or a comb lie close together over their whole length, so no grid cell separates them. Each figure is the median of R runs (default
 // 3); the runs of the counts alternate, and only the first run of each starts from a fresh heap,
 // as the command-line tool always does (`planemesh mesh POLY --refine none --verbose` gives those
 // figures). --domain-only times repair and validation only. --poly writes the polygon of the last
@@ -32,27 +34,59 @@ double cpu_seconds() {
   return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
 }
 
-Point polygon_point(std::size_t i, std::size_t count) {
+enum class Shape { kCircle, kStar, kComb };
+
+Point polygon_point(Shape shape, std::size_t i, std::size_t count) {
   const double a = 2.0 * std::numbers::pi * static_cast<double>(i) / static_cast<double>(count);
-  return {std::cos(a), std::sin(a)};
+  switch (shape) {
+    case Shape::kCircle:
+      return {std::cos(a), std::sin(a)};
+    case Shape::kStar: {
+      const double r = i % 2 == 0 ? 1.0 : 0.01;
+      return {r * std::cos(a), r * std::sin(a)};
+    }
+    case Shape::kComb: {
+      // Teeth pointing down, from left to right, then the back of the comb: walked backwards
+      // from its end, so that the boundary runs counter-clockwise.
+      const std::size_t teeth = std::max<std::size_t>(1, (count - 2) / 4);
+      i = count - 1 - i;
+      if (i >= 4 * teeth) return i == 4 * teeth ? Point{0.0, 1.0} : Point{1.0, 1.0};
+      const double w = 1.0 / static_cast<double>(2 * teeth);
+      const std::size_t tooth = teeth - 1 - i / 4;
+      const double left = 2.0 * w * static_cast<double>(tooth);
+      switch (i % 4) {
+        case 0: return {left + w, 0.0};
+        case 1: return {left + w, -1.0};
+        case 2: return {left, -1.0};
+        default: return {left, 0.0};
+      }
+    }
+  }
+  return {};
 }
 
-Domain polygon(std::size_t count) {
+std::size_t vertex_count(Shape shape, std::size_t count) {
+  return shape == Shape::kComb ? 4 * std::max<std::size_t>(1, (count - 2) / 4) + 2 : count;
+}
+
+Domain polygon(Shape shape, std::size_t requested) {
+  const std::size_t count = vertex_count(shape, requested);
   Domain domain;
   std::vector<VertexId> loop;
   loop.reserve(count);
   for (std::size_t i = 0; i < count; ++i)
-    loop.push_back(domain.add_vertex(polygon_point(i, count)));
+    loop.push_back(domain.add_vertex(polygon_point(shape, i, count)));
   for (std::size_t i = 0; i < count; ++i) domain.add_edge(loop[i], loop[(i + 1) % count]);
   return domain;
 }
 
-bool write_poly(const char* file, std::size_t count) {
+bool write_poly(const char* file, Shape shape, std::size_t requested) {
+  const std::size_t count = vertex_count(shape, requested);
   std::FILE* out = std::fopen(file, "w");
   if (out == nullptr) return false;
   std::fprintf(out, "%zu 2 0 0\n", count);
   for (std::size_t i = 0; i < count; ++i) {
-    const Point p = polygon_point(i, count);
+    const Point p = polygon_point(shape, i, count);
     std::fprintf(out, "%zu %.17g %.17g\n", i, p.x, p.y);
   }
   std::fprintf(out, "%zu 0\n", count);
@@ -101,6 +135,8 @@ int main(int argc, char** argv) {
   int runs = 3;
   const char* poly = nullptr;
   bool domain_only = false;
+  Shape shape = Shape::kCircle;
+  const char* shape_name = "circle";
   std::vector<std::size_t> counts;
   for (int i = 1; i < argc; ++i) {
     const std::string_view arg = argv[i];
@@ -108,6 +144,19 @@ int main(int argc, char** argv) {
       runs = std::max(1, std::atoi(argv[++i]));
     } else if (arg == "--domain-only") {
       domain_only = true;
+    } else if (arg == "--shape" && i + 1 < argc) {
+      shape_name = argv[++i];
+      const std::string_view name = shape_name;
+      if (name == "circle") {
+        shape = Shape::kCircle;
+      } else if (name == "star") {
+        shape = Shape::kStar;
+      } else if (name == "comb") {
+        shape = Shape::kComb;
+      } else {
+        counts.clear();
+        break;
+      }
     } else if (arg == "--poly" && i + 1 < argc) {
       poly = argv[++i];
     } else {
@@ -115,21 +164,23 @@ int main(int argc, char** argv) {
     }
   }
   if (counts.empty() ||
-      std::any_of(counts.begin(), counts.end(), [](std::size_t n) { return n < 3; })) {
-    std::fprintf(stderr, "usage: bench_domain [--runs R] [--domain-only] [--poly FILE] COUNT...\n");
+      std::any_of(counts.begin(), counts.end(), [](std::size_t n) { return n < 6; })) {
+    std::fprintf(stderr,
+                 "usage: bench_domain [--runs R] [--domain-only] [--shape circle|star|comb] "
+                 "[--poly FILE] COUNT...\n");
     return 2;
   }
-  if (poly != nullptr) return write_poly(poly, counts.back()) ? 0 : 1;
+  if (poly != nullptr) return write_poly(poly, shape, counts.back()) ? 0 : 1;
   std::vector<Domain> domains;
-  for (const std::size_t n : counts) domains.push_back(polygon(n));
+  for (const std::size_t n : counts) domains.push_back(polygon(shape, n));
   std::vector<Figures> figures(counts.size());
   for (int run = 0; run < runs; ++run) {
     for (std::size_t k = 0; k < counts.size(); ++k) run_once(domains[k], domain_only, figures[k]);
   }
-  std::printf("circle, CPU seconds, medians of %d runs\n", runs);
+  std::printf("%s, CPU seconds, medians of %d runs\n", shape_name, runs);
   for (std::size_t k = 0; k < counts.size(); ++k) {
     const Figures& f = figures[k];
-    std::printf("%9zu  repair %7.3f  validate %7.3f", counts[k], median(f.repair),
+    std::printf("%9zu  repair %7.3f  validate %7.3f", domains[k].vertices.size(), median(f.repair),
                 median(f.validate));
     for (const std::string& stage : f.stage_order)
       std::printf("  | %s %7.3f", stage.c_str(), median(f.stages.at(stage)));
