@@ -5,11 +5,11 @@
 //
 // The polygon has COUNT vertices: on the unit circle (circle), alternately on the unit circle and
 // on a circle of radius 0.01 (star), or at the tips and roots of unit-long teeth (comb). The edges
-// of a star or a comb lie close together over their whole length, so no grid cell separates them. Each figure is the median of R runs (default
-// 3); the runs of the counts alternate, and only the first run of each starts from a fresh heap,
-// as the command-line tool always does (`planemesh mesh POLY --refine none --verbose` gives those
-// figures). --domain-only times repair and validation only. --poly writes the polygon of the last
-// count as a Triangle .poly file instead.
+// of a star or a comb lie close together over their whole length, so no grid cell separates them.
+// Each figure is the median of R runs (default 3); the runs of the counts alternate, and only the
+// first run of each starts from a fresh heap, as the command-line tool always does (`planemesh mesh
+// POLY --refine none --verbose` gives those figures). --domain-only times repair and validation
+// only. --poly writes the polygon of the last count as a Triangle .poly file instead.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -55,10 +55,14 @@ Point polygon_point(Shape shape, std::size_t i, std::size_t count) {
       const std::size_t tooth = teeth - 1 - i / 4;
       const double left = 2.0 * w * static_cast<double>(tooth);
       switch (i % 4) {
-        case 0: return {left + w, 0.0};
-        case 1: return {left + w, -1.0};
-        case 2: return {left, -1.0};
-        default: return {left, 0.0};
+        case 0:
+          return {left + w, 0.0};
+        case 1:
+          return {left + w, -1.0};
+        case 2:
+          return {left, -1.0};
+        default:
+          return {left, 0.0};
       }
     }
   }

@@ -27,10 +27,12 @@ std::string format_point(Point p) {
 
 std::string format_list(const std::vector<std::size_t>& values) {
   std::string text;
-  for (std::size_t i = 0; i < values.size(); ++i) {
+  const std::size_t listed = values.size() > kMaxListed ? kMaxListed : values.size();
+  for (std::size_t i = 0; i < listed; ++i) {
     if (i > 0) text += i + 1 == values.size() ? " and " : ", ";
     text += std::to_string(values[i]);
   }
+  if (listed < values.size()) text += " and " + std::to_string(values.size() - listed) + " more";
   return text;
 }
 

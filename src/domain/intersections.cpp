@@ -1,10 +1,14 @@
 // Crossing, touching and vertex-on-edge checks for all edges of a domain at once.
 //
-// Every edge is cut into flat pieces (pieces.hpp) that go into a sparse grid of cells about as
-// large as the pieces; only pieces whose boxes share a cell are compared, and each pair is
+// The straight edges go first through a sweep line (segment_sweep.hpp), which finds the vertices
+// inside them and proves that no two of them cross or overlap in O(n log n), however closely they
+// run. Every curve is cut into flat pieces (pieces.hpp) that go into a sparse grid of cells about
+// as large as the pieces; only pieces whose boxes share a cell are compared, and each pair is
 // compared once, in the cell that holds the lower-left corner of the intersection of their
 // boxes. This keeps the work near-linear, for boundaries of a million edges as for pieces spread
-// over the area.
+// over the area. Each straight edge is compared with the curve pieces in the cells it covers.
+// When the sweep finds two straight edges that cross or overlap, the straight edges go into the
+// grid too and are compared pair by pair, so that every such pair is named.
 //
 // Two straight edges are compared exactly with orient2d: a proper crossing is an edge crossing;
 // an end point on the other segment (a T-junction, or a collinear overlap) is found by the vertex
@@ -32,6 +36,7 @@
 #include "domain/format.hpp"
 #include "domain/hull.hpp"
 #include "domain/report.hpp"
+#include "domain/segment_sweep.hpp"
 #include "domain/sparse_cells.hpp"
 
 namespace planemesh::detail {
@@ -58,11 +63,15 @@ class PieceGrid {
   using Key = SparseCells::Key;
   using Cell = SparseCells::Cell;
 
-  PieceGrid(const BoundingBox& box, const std::vector<Item>& items) : box_(box) {
+  // The cell size is chosen for all the items, so that the others can look up the cells they
+  // cover; only curve pieces are stored unless `store_straight`.
+  PieceGrid(const BoundingBox& box, const std::vector<Item>& items, bool store_straight)
+      : box_(box) {
     choose_cell_size(items);
     std::vector<std::pair<Key, std::uint32_t>> entries;
     entries.reserve(items.size());
     for (std::size_t i = 0; i < items.size(); ++i) {
+      if (!store_straight && items[i].curve->is_straight()) continue;
       const auto item = static_cast<std::uint32_t>(i);
       for_each_key(items[i].reach, [&](Key key) { entries.emplace_back(key, item); });
     }
@@ -228,7 +237,8 @@ class Checker {
         resolution_(resolution),
         out_(out),
         items_(collect(geometry, resolution)),
-        grid_(bounds(domain, geometry), items_) {
+        straight_vertices_on_edges_(sweep_straight_edges(domain, geometry)),
+        grid_(bounds(domain, geometry), items_, !straight_vertices_on_edges_) {
     index_incident_edges();
   }
 
@@ -241,6 +251,14 @@ class Checker {
           compare(cell.key, items_[grid_.item(i)], items_[grid_.item(j)]);
         }
       }
+    }
+    if (!straight_vertices_on_edges_ || grid_.cells().empty()) return;
+    for (const Item& straight : items_) {
+      if (!straight.curve->is_straight()) continue;
+      grid_.for_each_cell(straight.reach, [&](const PieceGrid::Cell& cell) {
+        for (std::uint32_t at = cell.begin; at < cell.end; ++at)
+          compare(cell.key, straight, items_[grid_.item(at)]);
+      });
     }
   }
 
@@ -262,6 +280,29 @@ class Checker {
       }
     }
     return items;
+  }
+
+  // The (vertex, edge) pairs with the vertex inside a straight edge, or nullopt when two straight
+  // edges cross or overlap.
+  static std::optional<std::vector<std::pair<VertexId, EdgeId>>> sweep_straight_edges(
+      const Domain& domain, const std::vector<std::optional<EdgeGeometry>>& geometry) {
+    std::vector<Point> points;
+    points.reserve(domain.vertices.size());
+    for (const DomainVertex& v : domain.vertices) points.push_back(v.position);
+    std::vector<SweepSegment> segments;
+    std::vector<EdgeId> edge_of;
+    for (EdgeId e = 0; e < geometry.size(); ++e) {
+      if (!geometry[e] || !geometry[e]->curve.is_straight()) continue;
+      segments.push_back({domain.edges[e].first, domain.edges[e].second});
+      edge_of.push_back(e);
+    }
+    SweepResult swept = sweep_segments(points, segments);
+    if (!swept.complete) return std::nullopt;
+    std::vector<std::pair<VertexId, EdgeId>> found;
+    found.reserve(swept.points_on_segments.size());
+    for (const auto& [point, segment] : swept.points_on_segments)
+      found.emplace_back(point, edge_of[segment]);
+    return found;
   }
 
   static BoundingBox bounds(const Domain& domain,
@@ -313,6 +354,8 @@ class Checker {
   // (the same test that point location in faces.cpp applies, so the two never disagree).
   void find_vertices_on_edges() {
     std::set<std::pair<VertexId, EdgeId>> found;
+    if (straight_vertices_on_edges_)
+      found.insert(straight_vertices_on_edges_->begin(), straight_vertices_on_edges_->end());
     for (VertexId v = 0; v < domain_.vertices.size(); ++v) {
       const Point p = domain_.vertices[v].position;
       if (!std::isfinite(p.x) || !std::isfinite(p.y)) continue;
@@ -340,13 +383,15 @@ class Checker {
   void find_tangent_edges() {
     for (VertexId v = 0; v < domain_.vertices.size(); ++v) {
       const std::span<const EdgeId> around = incident(v);
+      // Pairs with a curve only: a vertex may have a million straight edges.
       for (std::size_t i = 0; i < around.size(); ++i) {
-        for (std::size_t j = i + 1; j < around.size(); ++j) {
+        if (geometry_[around[i]]->curve.is_straight()) continue;
+        for (std::size_t j = 0; j < around.size(); ++j) {
           const EdgeGeometry& a = *geometry_[around[i]];
           const EdgeGeometry& b = *geometry_[around[j]];
+          if (j == i || (j < i && !b.curve.is_straight())) continue;
           const auto key = std::minmax(around[i], around[j]);
-          if ((a.curve.is_straight() && b.curve.is_straight()) || settled_.count(key) != 0)
-            continue;
+          if (settled_.count(key) != 0) continue;
           const Point p = domain_.vertices[v].position;
           const Point ta = tangent_point(a, domain_.edges[around[i]].first == v);
           const Point tb = tangent_point(b, domain_.edges[around[j]].first == v);
@@ -441,6 +486,7 @@ class Checker {
   double resolution_;
   std::vector<Violation>& out_;
   std::vector<Item> items_;
+  std::optional<std::vector<std::pair<VertexId, EdgeId>>> straight_vertices_on_edges_;
   PieceGrid grid_;
   std::vector<std::uint32_t> incident_begin_;  // per vertex, its run of incident_edges_
   std::vector<EdgeId> incident_edges_;

@@ -241,8 +241,10 @@ void name_source_lines(const SourcePositions& source, Violation& violation) {
   std::string message = place + ": " + violation.message;
   if (lines.size() > 1) {
     message += " (lines";
-    for (std::size_t i = 0; i < lines.size(); ++i)
+    const std::size_t listed = std::min(lines.size(), detail::kMaxListed);
+    for (std::size_t i = 0; i < listed; ++i)
       message += (i == 0 ? " " : ", ") + std::to_string(lines[i]);
+    if (listed < lines.size()) message += " and " + std::to_string(lines.size() - listed) + " more";
     message += ")";
   }
   violation.message = std::move(message);

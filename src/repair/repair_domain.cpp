@@ -1,7 +1,9 @@
 // Merging sorts the exact coordinates (with -0 equal to +0). Vertices on straight edges are
-// found through a sparse grid of vertex buckets with cells about as large as the edges: each edge
-// visits the cells its bounding box covers, so the work stays near-linear both for vertices
-// spread over the area and for a boundary of a million edges. A domain without coincident
+// found by a sweep line over the edges, in O(n log n) however closely the edges run. When two
+// edges cross or overlap the sweep stops, and a sparse grid of vertex buckets with cells about as
+// large as the edges finds them instead: each edge visits the cells its bounding box covers, so
+// the work stays near-linear both for vertices spread over the area and for a boundary of a
+// million edges, unless many long edges run close together. A domain without coincident
 // vertices or vertices on edges keeps its vertices and edges as they are, uncopied.
 #include <algorithm>
 #include <cmath>
@@ -10,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "domain/segment_sweep.hpp"
 #include "domain/sparse_cells.hpp"
 #include "planemesh/predicates.hpp"
 #include "planemesh/repair.hpp"
@@ -284,11 +287,30 @@ bool nearer_a(const Point& a, const Point& b, const Point& p, const Point& q) {
   return a.y < b.y ? p.y < q.y : p.y > q.y;
 }
 
-void split_edges_at_vertices_on_them(RepairResult& r) {
-  const Domain& domain = r.domain;
-  const VertexGrid grid(domain);
-  // (edge, vertex strictly inside it), by edge; most domains have none and keep their edges.
+// (edge, vertex strictly inside it), by edge. The sweep finds them in O(n log n) however closely
+// the edges run; when two straight edges cross or overlap it stops, and the grid finds them.
+std::vector<std::pair<EdgeId, VertexId>> vertices_inside_straight_edges(const Domain& domain) {
+  std::vector<Point> points;
+  points.reserve(domain.vertices.size());
+  for (const DomainVertex& v : domain.vertices) points.push_back(v.position);
+  std::vector<detail::SweepSegment> segments;
+  std::vector<EdgeId> edge_of;
+  for (EdgeId e = 0; e < domain.edges.size(); ++e) {
+    const DomainEdge& edge = domain.edges[e];
+    if (!is_testable_straight_edge(domain, edge)) continue;
+    segments.push_back({edge.first, edge.second});
+    edge_of.push_back(e);
+  }
+  const detail::SweepResult swept = detail::sweep_segments(points, segments);
   std::vector<std::pair<EdgeId, VertexId>> found;
+  if (swept.complete) {
+    found.reserve(swept.points_on_segments.size());
+    for (const auto& [point, segment] : swept.points_on_segments)
+      found.emplace_back(edge_of[segment], point);
+    std::sort(found.begin(), found.end());
+    return found;
+  }
+  const VertexGrid grid(domain);
   for (EdgeId e = 0; e < domain.edges.size(); ++e) {
     const DomainEdge& edge = domain.edges[e];
     if (!is_testable_straight_edge(domain, edge)) continue;
@@ -303,6 +325,13 @@ void split_edges_at_vertices_on_them(RepairResult& r) {
         found.emplace_back(e, v);
     });
   }
+  return found;
+}
+
+void split_edges_at_vertices_on_them(RepairResult& r) {
+  const Domain& domain = r.domain;
+  // Most domains have none and keep their edges.
+  const std::vector<std::pair<EdgeId, VertexId>> found = vertices_inside_straight_edges(domain);
   if (found.empty()) return;
   std::vector<DomainEdge> edges;
   std::vector<EdgeId> source;

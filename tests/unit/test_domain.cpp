@@ -381,6 +381,86 @@ TEST(Validate, CollinearOverlapIsReportedThroughTheVertices) {
   EXPECT_EQ(found[1]->edges, (std::vector<EdgeId>{0}));
 }
 
+// A comb of `teeth` teeth 1 long and 1/(2 teeth) wide, hanging from a bar over y in [0, 1],
+// counter-clockwise from the foot of the first tooth. Tooth k has vertices 4k (its foot on the
+// left) to 4k + 2; its right side is edge 4k + 1 and, for k > 0, its left side edge 4k - 1. Its
+// long edges run close together over their whole length, so no grid cell separates them.
+std::vector<Point> comb(int teeth) {
+  const double w = 0.5 / teeth;
+  std::vector<Point> points;
+  for (int k = 0; k < teeth; ++k) {
+    const double left = 2 * w * k;
+    points.insert(points.end(), {{left, -1}, {left + w, -1}, {left + w, 0}});
+    if (k + 1 < teeth) points.push_back({left + 2 * w, 0});
+  }
+  points.insert(points.end(), {{1 - w, 1}, {0, 1}});
+  return points;
+}
+
+TEST(Validate, CombOfManyTeethIsValid) {
+  Domain d;
+  add_loop(d, comb(20000));
+  const DomainReport report = validate(d);
+  EXPECT_TRUE(report.ok()) << all_messages(report).substr(0, 2000);
+}
+
+TEST(Validate, EveryTeethCrossingOfAStraightEdgeIsNamed) {
+  constexpr int kTeeth = 2000;
+  Domain d;
+  add_loop(d, comb(kTeeth));
+  const double w = 0.5 / kTeeth;
+  // From inside tooth 500 to inside tooth 502: across four sides.
+  const VertexId a = d.add_vertex({1000 * w + 0.5 * w, -0.5});
+  const VertexId b = d.add_vertex({1004 * w + 0.5 * w, -0.5});
+  const EdgeId across = d.add_edge(a, b, StraightShape{}, FilledSide::kBoth);
+  const DomainReport report = validate(d);
+  std::vector<EdgeId> crossed;
+  for (const Violation* v : of_kind(report, ViolationKind::kEdgeCrossing)) {
+    ASSERT_EQ(v->edges.size(), 2u);
+    EXPECT_EQ(v->edges[1], across) << v->message;
+    crossed.push_back(v->edges[0]);
+  }
+  std::sort(crossed.begin(), crossed.end());
+  EXPECT_EQ(crossed, (std::vector<EdgeId>{2001, 2003, 2005, 2007})) << all_messages(report);
+}
+
+TEST(Validate, VertexOnOneToothOfAComb) {
+  constexpr int kTeeth = 2000;
+  Domain d;
+  const std::vector<Point> outline = comb(kTeeth);
+  add_loop(d, outline);
+  const VertexId on = d.add_vertex({outline[4 * 700 + 1].x, -0.5});  // on tooth 700's right side
+  const DomainReport report = validate(d);
+  const Violation v = only(report, ViolationKind::kVertexOnEdge);
+  EXPECT_EQ(v.vertices, (std::vector<VertexId>{on}));
+  EXPECT_EQ(v.edges, (std::vector<EdgeId>{2801}));
+  EXPECT_EQ(report.error_count(), 1u) << all_messages(report);
+}
+
+TEST(Validate, ArcAcrossTheTeethOfACombCrossesEachSide) {
+  constexpr int kTeeth = 1000;
+  Domain d;
+  const std::vector<EdgeId> outline = add_loop(d, comb(kTeeth));
+  const VertexId a = d.add_vertex({-0.25, -0.5});
+  const VertexId b = d.add_vertex({1.25, -0.5});
+  const EdgeId arc = d.add_edge(a, b, CircularArcShape{0.05}, FilledSide::kBoth);
+  const DomainReport report = validate(d);
+  std::vector<EdgeId> crossed;
+  for (const Violation* v : of_kind(report, ViolationKind::kEdgeCrossing)) {
+    ASSERT_EQ(v->edges.size(), 2u);
+    EXPECT_EQ(v->edges[1], arc) << v->message;
+    crossed.push_back(v->edges[0]);
+  }
+  std::vector<EdgeId> sides{outline.back()};  // the bar's left side is the first tooth's
+  for (EdgeId k = 0; k < kTeeth; ++k) {
+    if (k > 0) sides.push_back(4 * k - 1);
+    sides.push_back(4 * k + 1);
+  }
+  std::sort(crossed.begin(), crossed.end());
+  std::sort(sides.begin(), sides.end());
+  EXPECT_EQ(crossed, sides);
+}
+
 // --- face rules -----------------------------------------------------------------------------
 
 TEST(Validate, InconsistentDirectionsNameTheFaceAndItsEdges) {
@@ -403,6 +483,24 @@ TEST(Validate, InconsistentDirectionsNameTheFaceAndItsEdges) {
                        "face 1 is filled according to edges 0, 1 and 3 (on their left), "
                        "but empty according to edge 2 (on its right)"))
       << inner.message;
+}
+
+TEST(Validate, MessagesNameTwentyItemsOfALongList) {
+  Domain d;
+  std::vector<Point> clockwise;
+  for (int i = 0; i < 100; ++i) {
+    const double a = -2 * kPi * i / 100;
+    clockwise.push_back({std::cos(a), std::sin(a)});
+  }
+  add_loop(d, clockwise);
+  const DomainReport report = validate(d);
+  const auto found = of_kind(report, ViolationKind::kInconsistentFace);
+  ASSERT_FALSE(found.empty());
+  EXPECT_EQ(found[0]->edges.size(), 100u);
+  EXPECT_TRUE(mentions(*found[0],
+                       "according to edges 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, "
+                       "13, 14, 15, 16, 17, 18, 19 and 80 more (on their left)"))
+      << found[0]->message;
 }
 
 TEST(Validate, DanglingDirectedEdge) {

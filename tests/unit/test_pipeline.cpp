@@ -2,6 +2,7 @@
 // paper's Fig. 1 domain and on generated domains, with the invariants checked exactly.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
@@ -216,6 +217,48 @@ TEST(Pipeline, VertexOnAnEdgeIsFoundAcrossTheWholeDoubleRange) {
   EXPECT_EQ(repaired.domain.edges[1].first, 5u);
   EXPECT_EQ(repaired.domain.edges[1].second, 4u);
   EXPECT_EQ(repaired.domain.edges[2].first, 4u);
+}
+
+// The vertices lie on teeth of a comb, whose long sides run close together: the one on a tooth
+// must split it, whether the other edges are clear of each other or two of them cross.
+TEST(Pipeline, RepairSplitsATeethSideOfACombAtAVertex) {
+  constexpr int kTeeth = 3000;
+  const double w = 0.5 / kTeeth;
+  Domain domain;
+  std::vector<VertexId> loop;
+  for (int k = 0; k < kTeeth; ++k) {
+    const double left = 2 * w * k;
+    for (const Point p : {Point{left, -1}, Point{left + w, -1}, Point{left + w, 0}})
+      loop.push_back(domain.add_vertex(p));
+    if (k + 1 < kTeeth) loop.push_back(domain.add_vertex({left + 2 * w, 0}));
+  }
+  loop.push_back(domain.add_vertex({1 - w, 1}));
+  loop.push_back(domain.add_vertex({0, 1}));
+  for (std::size_t i = 0; i < loop.size(); ++i)
+    domain.add_edge(loop[i], loop[(i + 1) % loop.size()]);
+  const auto on_tooth = static_cast<VertexId>(domain.vertices.size());
+  domain.add_vertex({domain.vertices[4 * 1234 + 1].position.x, -0.25});  // on tooth 1234
+
+  // The tooth's foot, the vertex, the tooth's head: two edges where there was one.
+  const auto expect_split = [on_tooth](const Domain& input) {
+    const RepairResult repaired = repair_domain(input);
+    EXPECT_EQ(repaired.domain.edges.size(), input.edges.size() + 1);
+    const std::vector<DomainEdge>& edges = repaired.domain.edges;
+    const auto from_foot = std::find_if(
+        edges.begin(), edges.end(), [](const DomainEdge& e) { return e.first == 4 * 1234 + 1; });
+    ASSERT_NE(from_foot, edges.end());
+    EXPECT_EQ(from_foot->second, on_tooth);
+    ASSERT_NE(from_foot + 1, edges.end());
+    EXPECT_EQ((from_foot + 1)->first, on_tooth);
+    EXPECT_EQ((from_foot + 1)->second, 4 * 1234 + 2);
+  };
+  expect_split(domain);
+
+  Domain crossing = domain;
+  const VertexId from = crossing.add_vertex({2 * w * 2000 + 0.5 * w, -0.5});
+  const VertexId to = crossing.add_vertex({2 * w * 2001 + 0.5 * w, -0.5});
+  crossing.add_edge(from, to, StraightShape{}, FilledSide::kBoth);
+  expect_split(crossing);
 }
 
 TEST(Pipeline, CrossingEdgesAreRefusedWithTheirIds) {
