@@ -172,6 +172,39 @@ void check_options(const ImproveOptions& options) {
 }
 
 // The boundary marks and the degrees in one sweep over the edges.
+// Every per-vertex array of the stage is indexed by the triangles' and segments' vertex ids, and
+// the sweeps follow the twins: a reference out of range is refused before any of them is built.
+void check_references(const BoundaryTriangulation& boundary) {
+  const Triangulation& mesh = boundary.mesh;
+  const std::size_t vertices = mesh.vertex_count();
+  const std::size_t half_edges = 3 * mesh.triangle_capacity();
+  const auto fail = [vertices](const std::string& what, VertexId v) {
+    throw Error(ErrorCode::kInvalidInput, "improvement: " + what + " refers to vertex " +
+                                              std::to_string(v) + ", but the mesh has " +
+                                              std::to_string(vertices) + " vertices");
+  };
+  for (TriangleId t = 0; t < mesh.triangle_capacity(); ++t) {
+    if (!mesh.is_live(t)) continue;
+    for (int k = 0; k < 3; ++k) {
+      const VertexId v = mesh.vertex(t, k);
+      if (v >= vertices) fail("triangle " + std::to_string(t), v);
+      const HalfEdge h = half_edge(t, k);
+      const HalfEdge g = mesh.twin(h);
+      if (g != kInvalid &&
+          (g >= half_edges || !mesh.is_live(triangle_of(g)) || mesh.twin(g) != h)) {
+        throw Error(ErrorCode::kInvalidInput, "improvement: side " + std::to_string(k) +
+                                                  " of triangle " + std::to_string(t) +
+                                                  " has a neighbour that does not have it back");
+      }
+    }
+  }
+  for (std::size_t i = 0; i < boundary.segments.size(); ++i) {
+    const ConstraintSegment& s = boundary.segments[i];
+    if (s.a >= vertices || s.b >= vertices)
+      fail("segment " + std::to_string(i), std::max(s.a, s.b));
+  }
+}
+
 void mark_boundary_and_count_degrees(Context& context) {
   const Triangulation& mesh = context.mesh;
   context.boundary.assign(mesh.vertex_count(), 0);
@@ -372,6 +405,7 @@ void restore_ids(Context& context, BoundaryTriangulation& boundary) {
 ImproveStats improve_mesh(BoundaryTriangulation& boundary, const Domain& domain,
                           const ImproveOptions& options, StageMonitor* monitor) {
   check_options(options);
+  check_references(boundary);
   const auto start = Clock::now();
   std::vector<VertexId> old_id;
   std::vector<VertexId> new_id;

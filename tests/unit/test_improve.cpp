@@ -663,6 +663,23 @@ TEST(Improve, AFailureGivesTheVerticesTheirIdsBack) {
   }
 }
 
+TEST(Improve, TrianglesOnVerticesThatAreGoneAreRefused) {
+  BoundaryTriangulation b = fan(regular_polygon(6), {0, 0});
+  b.mesh.truncate_vertices(6);  // drops the centre, which every triangle uses
+  try {
+    (void)improve_mesh(b, Domain{}, {});
+    ADD_FAILURE() << "accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::kInvalidInput);
+    EXPECT_NE(std::string(e.what()).find("triangle 0 refers to vertex 6, but the mesh has 6"),
+              std::string::npos)
+        << e.what();
+  }
+  BoundaryTriangulation one_sided = fan(regular_polygon(6), {0, 0});
+  one_sided.mesh.link(half_edge(0, 1), kInvalid);  // triangle 1 still names triangle 0 its twin
+  EXPECT_THROW((void)improve_mesh(one_sided, Domain{}, {}), Error);
+}
+
 TEST(Improve, NoPassesLeaveTheMeshAlone) {
   Scene s = random_square(500, 37);
   Scene copy = random_square(500, 37);
