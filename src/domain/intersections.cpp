@@ -8,7 +8,9 @@
 // boxes. This keeps the work near-linear, for boundaries of a million edges as for pieces spread
 // over the area. Each straight edge is compared with the curve pieces in the cells it covers.
 // When the sweep finds two straight edges that cross or overlap, the straight edges go into the
-// grid too and are compared pair by pair, so that every such pair is named.
+// grid too and are compared pair by pair, so that every such pair is named; unless that would
+// compare far more pairs than there are pieces (edges that run close together, as in a comb),
+// when the sweep's pair is the one named.
 //
 // Two straight edges are compared exactly with orient2d: a proper crossing is an edge crossing;
 // an end point on the other segment (a T-junction, or a collinear overlap) is found by the vertex
@@ -44,6 +46,10 @@ namespace planemesh::detail {
 namespace {
 
 constexpr int kMaxContactIterations = 20000;
+// Above this many pairs of pieces in the grid's cells, straight edges that cross somewhere are not
+// compared pair by pair.
+constexpr double kMaxPairsPerItem = 64.0;
+constexpr double kMinPairBudget = 1 << 23;
 
 struct Item {
   const Piece* piece;
@@ -90,6 +96,15 @@ class PieceGrid {
   [[nodiscard]] Key cell_of(Point p) const { return key(column_of(p.x), row_of(p.y)); }
   [[nodiscard]] const std::vector<Cell>& cells() const { return cells_.cells(); }
   [[nodiscard]] std::uint32_t item(std::uint32_t at) const { return cells_.item(at); }
+  // Pairs of items that share a cell, each counted once per cell.
+  [[nodiscard]] double pairs() const {
+    double total = 0.0;
+    for (const Cell& cell : cells_.cells()) {
+      const double n = static_cast<double>(cell.end - cell.begin);
+      total += 0.5 * n * (n - 1.0);
+    }
+    return total;
+  }
 
  private:
   // Bounds the key to 48 bits and the conversion of an offset to a cell number to int.
@@ -237,14 +252,22 @@ class Checker {
         resolution_(resolution),
         out_(out),
         items_(collect(geometry, resolution)),
-        straight_vertices_on_edges_(sweep_straight_edges(domain, geometry)),
-        grid_(bounds(domain, geometry), items_, !straight_vertices_on_edges_) {
+        straight_(sweep_straight_edges(domain, geometry)),
+        grid_(bounds(domain, geometry), items_, !straight_.complete) {
     index_incident_edges();
+    // Straight edges that cross somewhere and run close together elsewhere: comparing all their
+    // pairs would take quadratic time, so the sweep's finding is the one named.
+    if (!straight_.complete &&
+        grid_.pairs() > kMaxPairsPerItem * static_cast<double>(items_.size()) + kMinPairBudget) {
+      too_dense_ = true;
+      grid_ = PieceGrid(bounds(domain, geometry), items_, false);
+    }
   }
 
   void run() {
     find_vertices_on_edges();
     find_tangent_edges();
+    if (too_dense_) report_first_straight_conflict();
     for (const PieceGrid::Cell& cell : grid_.cells()) {
       for (std::uint32_t i = cell.begin; i < cell.end; ++i) {
         for (std::uint32_t j = i + 1; j < cell.end; ++j) {
@@ -252,7 +275,7 @@ class Checker {
         }
       }
     }
-    if (!straight_vertices_on_edges_ || grid_.cells().empty()) return;
+    if (straight_in_grid() || grid_.cells().empty()) return;
     for (const Item& straight : items_) {
       if (!straight.curve->is_straight()) continue;
       grid_.for_each_cell(straight.reach, [&](const PieceGrid::Cell& cell) {
@@ -282,9 +305,13 @@ class Checker {
     return items;
   }
 
-  // The (vertex, edge) pairs with the vertex inside a straight edge, or nullopt when two straight
-  // edges cross or overlap.
-  static std::optional<std::vector<std::pair<VertexId, EdgeId>>> sweep_straight_edges(
+  struct StraightSweep {
+    bool complete = false;
+    std::vector<std::pair<VertexId, EdgeId>> vertices_on_edges;  // inside them; all when complete
+    std::array<EdgeId, 2> conflict{};  // when not complete: two edges that cross or overlap
+  };
+
+  static StraightSweep sweep_straight_edges(
       const Domain& domain, const std::vector<std::optional<EdgeGeometry>>& geometry) {
     std::vector<Point> points;
     points.reserve(domain.vertices.size());
@@ -296,14 +323,18 @@ class Checker {
       segments.push_back({domain.edges[e].first, domain.edges[e].second});
       edge_of.push_back(e);
     }
-    SweepResult swept = sweep_segments(points, segments);
-    if (!swept.complete) return std::nullopt;
-    std::vector<std::pair<VertexId, EdgeId>> found;
-    found.reserve(swept.points_on_segments.size());
+    const SweepResult swept = sweep_segments(points, segments);
+    StraightSweep result{swept.complete, {}, {}};
+    result.vertices_on_edges.reserve(swept.points_on_segments.size());
     for (const auto& [point, segment] : swept.points_on_segments)
-      found.emplace_back(point, edge_of[segment]);
-    return found;
+      result.vertices_on_edges.emplace_back(point, edge_of[segment]);
+    if (!swept.complete) result.conflict = {edge_of[swept.conflict[0]], edge_of[swept.conflict[1]]};
+    return result;
   }
+
+  // The straight edges go into the grid, pair by pair, only when the sweep stopped at a crossing
+  // or an overlap and they are not too many close together.
+  [[nodiscard]] bool straight_in_grid() const { return !straight_.complete && !too_dense_; }
 
   static BoundingBox bounds(const Domain& domain,
                             const std::vector<std::optional<EdgeGeometry>>& geometry) {
@@ -354,8 +385,8 @@ class Checker {
   // (the same test that point location in faces.cpp applies, so the two never disagree).
   void find_vertices_on_edges() {
     std::set<std::pair<VertexId, EdgeId>> found;
-    if (straight_vertices_on_edges_)
-      found.insert(straight_vertices_on_edges_->begin(), straight_vertices_on_edges_->end());
+    if (!straight_in_grid())
+      found.insert(straight_.vertices_on_edges.begin(), straight_.vertices_on_edges.end());
     for (VertexId v = 0; v < domain_.vertices.size(); ++v) {
       const Point p = domain_.vertices[v].position;
       if (!std::isfinite(p.x) || !std::isfinite(p.y)) continue;
@@ -401,6 +432,33 @@ class Checker {
         }
       }
     }
+  }
+
+  // The sweep's crossing, or an end of one edge inside the other for an overlap (two edges at the
+  // same positions are named as repeated edges or coincident vertices), unless already named.
+  void report_first_straight_conflict() {
+    const auto [ea, eb] = straight_.conflict;
+    if (settled_.count(std::minmax(ea, eb)) != 0) return;
+    const std::size_t before = out_.size();
+    compare_segments(ea, eb);
+    if (out_.size() == before) {
+      const auto inside = [this](EdgeId end_of, EdgeId edge) {
+        const DomainEdge& e = domain_.edges[edge];
+        const Point a = domain_.vertices[e.first].position;
+        const Point b = domain_.vertices[e.second].position;
+        for (const VertexId v : {domain_.edges[end_of].first, domain_.edges[end_of].second}) {
+          if (in_segment_interior(a, b, domain_.vertices[v].position)) {
+            report_vertex_on_edge(v, edge);
+            return true;
+          }
+        }
+        return false;
+      };
+      if (!inside(ea, eb) && !inside(eb, ea)) return;
+    }
+    out_.back().message +=
+        " (the straight edges run too close together to compare every pair, so only the first "
+        "crossing or overlap found is named: correct it and validate again)";
   }
 
   void report_vertex_on_edge(VertexId v, EdgeId edge) {
@@ -486,8 +544,9 @@ class Checker {
   double resolution_;
   std::vector<Violation>& out_;
   std::vector<Item> items_;
-  std::optional<std::vector<std::pair<VertexId, EdgeId>>> straight_vertices_on_edges_;
+  StraightSweep straight_;
   PieceGrid grid_;
+  bool too_dense_ = false;
   std::vector<std::uint32_t> incident_begin_;  // per vertex, its run of incident_edges_
   std::vector<EdgeId> incident_edges_;
   std::set<std::pair<EdgeId, EdgeId>> settled_;  // edge pairs already reported

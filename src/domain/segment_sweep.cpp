@@ -19,6 +19,7 @@
 #include <iterator>
 #include <limits>
 #include <set>
+#include <utility>
 
 #include "planemesh/predicates.hpp"
 
@@ -52,11 +53,11 @@ class Sweep {
     SweepResult result;
     for (std::uint32_t position = 0; position + 1 < position_begin_.size(); ++position) {
       for (std::uint32_t at = end_begin_[position]; at < end_begin_[position + 1]; ++at) {
-        if (!leave(ending_[at])) return result;
+        if (!leave(ending_[at])) return stopped(std::move(result));
       }
       report_points_on_segments(position, result);
       for (std::uint32_t at = start_begin_[position]; at < start_begin_[position + 1]; ++at) {
-        if (!enter(starting_[at])) return result;
+        if (!enter(starting_[at])) return stopped(std::move(result));
       }
     }
     std::sort(result.points_on_segments.begin(), result.points_on_segments.end());
@@ -154,20 +155,28 @@ class Sweep {
     const bool a_starts_later = !lexicographically_less(oriented_[a].left, oriented_[b].left);
     const int a_side = a_starts_later ? side_against(a, b) : -side_against(b, a);
     if (a_side == 0) {
+      if (!tie_) conflict_ = {std::min(a, b), std::max(a, b)};
       tie_ = true;
       return a < b;
     }
     return a_side < 0;
   }
 
-  // Crossing at a point inside both, or overlapping along a line.
-  [[nodiscard]] bool conflict(std::uint32_t a, std::uint32_t b) const {
+  [[nodiscard]] SweepResult stopped(SweepResult result) const {
+    result.conflict = conflict_;
+    return result;
+  }
+
+  // Crossing at a point inside both, or overlapping along a line; remembered when they do.
+  [[nodiscard]] bool conflict(std::uint32_t a, std::uint32_t b) {
     const Oriented& sa = oriented_[a];
     const Oriented& sb = oriented_[b];
     const int b_left = side_of(a, sb.left);
     const int b_right = side_of(a, sb.right);
-    if (b_left == 0 && b_right == 0) return true;
-    return b_left * b_right < 0 && side_of(b, sa.left) * side_of(b, sa.right) < 0;
+    const bool found = (b_left == 0 && b_right == 0) ||
+                       (b_left * b_right < 0 && side_of(b, sa.left) * side_of(b, sa.right) < 0);
+    if (found) conflict_ = {std::min(a, b), std::max(a, b)};
+    return found;
   }
 
   bool leave(std::uint32_t s) {
@@ -212,6 +221,7 @@ class Sweep {
   Status status_;
   std::vector<Status::iterator> in_status_;
   bool tie_ = false;
+  std::array<std::uint32_t, 2> conflict_{};
 };
 
 }  // namespace

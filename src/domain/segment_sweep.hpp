@@ -22,6 +22,8 @@ struct SweepResult {
   // False when two segments cross properly or overlap along a line: the sweep stops at the first
   // such pair, and the caller must look for the pairs (and the points on segments) another way.
   bool complete = false;
+  // When not complete: the two segments that cross or overlap.
+  std::array<std::uint32_t, 2> conflict{};
   // Every (point, segment) with the point strictly inside the segment (not at the position of
   // either end), in increasing order; all of them when complete.
   std::vector<std::pair<std::uint32_t, std::uint32_t>> points_on_segments;

@@ -152,6 +152,10 @@ void merge_coincident_vertices(RepairResult& r) {
   r.source_edge = std::move(source);
 }
 
+// Above this many vertices looked at by the grid, the search stops at the sweep's findings.
+constexpr double kMaxVisitsPerItem = 16.0;
+constexpr double kMinVisitBudget = 1 << 22;
+
 // The straight edges that have a line to test against: finite, distinct ends. An edge with a
 // non-finite end has none (the predicates need finite coordinates, the grid a finite box);
 // validate() reports its vertex.
@@ -288,8 +292,11 @@ bool nearer_a(const Point& a, const Point& b, const Point& p, const Point& q) {
 }
 
 // (edge, vertex strictly inside it), by edge. The sweep finds them in O(n log n) however closely
-// the edges run; when two straight edges cross or overlap it stops, and the grid finds them.
-std::vector<std::pair<EdgeId, VertexId>> vertices_inside_straight_edges(const Domain& domain) {
+// the edges run; when two straight edges cross or overlap it stops, and the grid finds them,
+// unless the edges run so close together that the grid would compare too many pairs: then the
+// domain keeps the vertices the sweep found before it stopped, and validation names the crossing.
+std::vector<std::pair<EdgeId, VertexId>> vertices_inside_straight_edges(RepairResult& r) {
+  const Domain& domain = r.domain;
   std::vector<Point> points;
   points.reserve(domain.vertices.size());
   for (const DomainVertex& v : domain.vertices) points.push_back(v.position);
@@ -302,21 +309,37 @@ std::vector<std::pair<EdgeId, VertexId>> vertices_inside_straight_edges(const Do
     edge_of.push_back(e);
   }
   const detail::SweepResult swept = detail::sweep_segments(points, segments);
-  std::vector<std::pair<EdgeId, VertexId>> found;
-  if (swept.complete) {
+  const auto swept_ones = [&] {
+    std::vector<std::pair<EdgeId, VertexId>> found;
     found.reserve(swept.points_on_segments.size());
     for (const auto& [point, segment] : swept.points_on_segments)
       found.emplace_back(edge_of[segment], point);
     std::sort(found.begin(), found.end());
     return found;
-  }
+  };
+  if (swept.complete) return swept_ones();
   const VertexGrid grid(domain);
+  const double budget =
+      kMaxVisitsPerItem * static_cast<double>(domain.edges.size() + domain.vertices.size()) +
+      kMinVisitBudget;
+  double visits = 0.0;
+  std::vector<std::pair<EdgeId, VertexId>> found;
   for (EdgeId e = 0; e < domain.edges.size(); ++e) {
     const DomainEdge& edge = domain.edges[e];
     if (!is_testable_straight_edge(domain, edge)) continue;
+    if (visits > budget) {
+      r.diagnostics.push_back(
+          {Diagnostic::Level::kWarning,
+           "edges " + std::to_string(r.source_edge[edge_of[swept.conflict[0]]]) + " and " +
+               std::to_string(r.source_edge[edge_of[swept.conflict[1]]]) +
+               " cross or overlap among straight edges that run too close together to compare "
+               "every pair: vertices on edges beyond the crossing are not looked for"});
+      return swept_ones();
+    }
     const Point& a = domain.vertices[edge.first].position;
     const Point& b = domain.vertices[edge.second].position;
     grid.visit_box(a, b, [&](VertexId v) {
+      ++visits;
       if (v == edge.first || v == edge.second) return;
       const Point& p = domain.vertices[v].position;
       if (p == a || p == b) return;
@@ -331,7 +354,7 @@ std::vector<std::pair<EdgeId, VertexId>> vertices_inside_straight_edges(const Do
 void split_edges_at_vertices_on_them(RepairResult& r) {
   const Domain& domain = r.domain;
   // Most domains have none and keep their edges.
-  const std::vector<std::pair<EdgeId, VertexId>> found = vertices_inside_straight_edges(domain);
+  const std::vector<std::pair<EdgeId, VertexId>> found = vertices_inside_straight_edges(r);
   if (found.empty()) return;
   std::vector<DomainEdge> edges;
   std::vector<EdgeId> source;

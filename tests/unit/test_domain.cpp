@@ -405,13 +405,13 @@ TEST(Validate, CombOfManyTeethIsValid) {
 }
 
 TEST(Validate, EveryTeethCrossingOfAStraightEdgeIsNamed) {
-  constexpr int kTeeth = 2000;
+  constexpr int kTeeth = 500;
   Domain d;
   add_loop(d, comb(kTeeth));
   const double w = 0.5 / kTeeth;
-  // From inside tooth 500 to inside tooth 502: across four sides.
-  const VertexId a = d.add_vertex({1000 * w + 0.5 * w, -0.5});
-  const VertexId b = d.add_vertex({1004 * w + 0.5 * w, -0.5});
+  // From inside tooth 200 to inside tooth 202: across four sides.
+  const VertexId a = d.add_vertex({400 * w + 0.5 * w, -0.5});
+  const VertexId b = d.add_vertex({404 * w + 0.5 * w, -0.5});
   const EdgeId across = d.add_edge(a, b, StraightShape{}, FilledSide::kBoth);
   const DomainReport report = validate(d);
   std::vector<EdgeId> crossed;
@@ -421,7 +421,23 @@ TEST(Validate, EveryTeethCrossingOfAStraightEdgeIsNamed) {
     crossed.push_back(v->edges[0]);
   }
   std::sort(crossed.begin(), crossed.end());
-  EXPECT_EQ(crossed, (std::vector<EdgeId>{2001, 2003, 2005, 2007})) << all_messages(report);
+  EXPECT_EQ(crossed, (std::vector<EdgeId>{801, 803, 805, 807})) << all_messages(report);
+}
+
+// Too many long close edges to compare pair by pair once two of them cross: the first crossing
+// is named, at once rather than after a quadratic search.
+TEST(Validate, CrossingInADenseCombIsNamedAlone) {
+  constexpr int kTeeth = 50000;
+  Domain d;
+  add_loop(d, comb(kTeeth));
+  const double w = 0.5 / kTeeth;
+  const VertexId a = d.add_vertex({1000 * w + 0.5 * w, -0.5});
+  const VertexId b = d.add_vertex({1004 * w + 0.5 * w, -0.5});
+  const EdgeId across = d.add_edge(a, b, StraightShape{}, FilledSide::kBoth);
+  const DomainReport report = validate(d);
+  const Violation v = only(report, ViolationKind::kEdgeCrossing);
+  EXPECT_EQ(v.edges, (std::vector<EdgeId>{2001, across}));
+  EXPECT_TRUE(mentions(v, "only the first crossing or overlap found is named")) << v.message;
 }
 
 TEST(Validate, VertexOnOneToothOfAComb) {

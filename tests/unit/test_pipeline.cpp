@@ -219,10 +219,11 @@ TEST(Pipeline, VertexOnAnEdgeIsFoundAcrossTheWholeDoubleRange) {
   EXPECT_EQ(repaired.domain.edges[2].first, 4u);
 }
 
-// The vertices lie on teeth of a comb, whose long sides run close together: the one on a tooth
-// must split it, whether the other edges are clear of each other or two of them cross.
+// A vertex lies on a tooth of a comb, whose long sides run close together: it must split the
+// tooth, whether the other edges are clear of each other or two of them cross (before the vertex
+// in the sweep's order, so that the grid finds it).
 TEST(Pipeline, RepairSplitsATeethSideOfACombAtAVertex) {
-  constexpr int kTeeth = 3000;
+  constexpr int kTeeth = 500;
   const double w = 0.5 / kTeeth;
   Domain domain;
   std::vector<VertexId> loop;
@@ -237,28 +238,71 @@ TEST(Pipeline, RepairSplitsATeethSideOfACombAtAVertex) {
   for (std::size_t i = 0; i < loop.size(); ++i)
     domain.add_edge(loop[i], loop[(i + 1) % loop.size()]);
   const auto on_tooth = static_cast<VertexId>(domain.vertices.size());
-  domain.add_vertex({domain.vertices[4 * 1234 + 1].position.x, -0.25});  // on tooth 1234
+  domain.add_vertex({domain.vertices[4 * 450 + 1].position.x, -0.25});  // on tooth 450
 
   // The tooth's foot, the vertex, the tooth's head: two edges where there was one.
   const auto expect_split = [on_tooth](const Domain& input) {
     const RepairResult repaired = repair_domain(input);
+    for (const Diagnostic& d : repaired.diagnostics)
+      EXPECT_EQ(d.message.find("cross or overlap"), std::string::npos) << d.message;
     EXPECT_EQ(repaired.domain.edges.size(), input.edges.size() + 1);
     const std::vector<DomainEdge>& edges = repaired.domain.edges;
-    const auto from_foot = std::find_if(
-        edges.begin(), edges.end(), [](const DomainEdge& e) { return e.first == 4 * 1234 + 1; });
+    const auto from_foot = std::find_if(edges.begin(), edges.end(),
+                                        [](const DomainEdge& e) { return e.first == 4 * 450 + 1; });
     ASSERT_NE(from_foot, edges.end());
     EXPECT_EQ(from_foot->second, on_tooth);
     ASSERT_NE(from_foot + 1, edges.end());
     EXPECT_EQ((from_foot + 1)->first, on_tooth);
-    EXPECT_EQ((from_foot + 1)->second, 4 * 1234 + 2);
+    EXPECT_EQ((from_foot + 1)->second, 4 * 450 + 2);
   };
   expect_split(domain);
 
   Domain crossing = domain;
-  const VertexId from = crossing.add_vertex({2 * w * 2000 + 0.5 * w, -0.5});
-  const VertexId to = crossing.add_vertex({2 * w * 2001 + 0.5 * w, -0.5});
+  const VertexId from = crossing.add_vertex({2 * w * 100 + 0.5 * w, -0.5});
+  const VertexId to = crossing.add_vertex({2 * w * 101 + 0.5 * w, -0.5});
   crossing.add_edge(from, to, StraightShape{}, FilledSide::kBoth);
   expect_split(crossing);
+}
+
+// Two edges cross among 200,000 that run close together: refused at once, naming them, where
+// comparing every pair would take minutes.
+TEST(Pipeline, ACrossingInADenseCombIsRefusedQuickly) {
+  constexpr int kTeeth = 50000;
+  const double w = 0.5 / kTeeth;
+  Domain domain;
+  std::vector<VertexId> loop;
+  for (int k = 0; k < kTeeth; ++k) {
+    const double left = 2 * w * k;
+    for (const Point p : {Point{left, -1}, Point{left + w, -1}, Point{left + w, 0}})
+      loop.push_back(domain.add_vertex(p));
+    if (k + 1 < kTeeth) loop.push_back(domain.add_vertex({left + 2 * w, 0}));
+  }
+  loop.push_back(domain.add_vertex({1 - w, 1}));
+  loop.push_back(domain.add_vertex({0, 1}));
+  for (std::size_t i = 0; i < loop.size(); ++i)
+    domain.add_edge(loop[i], loop[(i + 1) % loop.size()]);
+  const VertexId from = domain.add_vertex({2 * w * 700 + 0.5 * w, -0.5});
+  const VertexId to = domain.add_vertex({2 * w * 701 + 0.5 * w, -0.5});
+  const EdgeId across = domain.add_edge(from, to, StraightShape{}, FilledSide::kBoth);
+  domain.add_vertex({domain.vertices[4 * 9000 + 1].position.x, -0.25});  // beyond the crossing
+
+  const RepairResult repaired = repair_domain(domain);
+  EXPECT_EQ(repaired.domain.edges.size(), domain.edges.size());
+  ASSERT_FALSE(repaired.diagnostics.empty());
+  EXPECT_NE(repaired.diagnostics.back().message.find("edges 2801 and " + std::to_string(across) +
+                                                     " cross or overlap"),
+            std::string::npos)
+      << repaired.diagnostics.back().message;
+  try {
+    (void)generate(domain, {});
+    FAIL() << "expected an invalid-domain error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::kInvalidDomain);
+    EXPECT_NE(std::string(e.what()).find("edge 2801 (vertices 2801 -> 2802) and edge " +
+                                         std::to_string(across)),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(Pipeline, CrossingEdgesAreRefusedWithTheirIds) {

@@ -86,6 +86,12 @@ TEST(SegmentSweep, AgreesWithEveryPairOnSmallGrids) {
       if (!expected.points_on_segments.empty()) ++runs_with_points_on_segments;
       EXPECT_EQ(result.points_on_segments, expected.points_on_segments) << "trial " << trial;
     } else {
+      const auto [a, b] = result.conflict;
+      ASSERT_LT(a, b) << "trial " << trial;
+      ASSERT_LT(b, segments.size()) << "trial " << trial;
+      EXPECT_TRUE(conflict(points[segments[a][0]], points[segments[a][1]], points[segments[b][0]],
+                           points[segments[b][1]]))
+          << "trial " << trial;
       for (const PointOnSegment& found : result.points_on_segments) {
         EXPECT_TRUE(std::binary_search(expected.points_on_segments.begin(),
                                        expected.points_on_segments.end(), found))
@@ -140,7 +146,9 @@ TEST(SegmentSweep, FindsTwoTeethThatCross) {
   Comb c = comb(1000);
   // A slanted segment from the foot of tooth 300 to the head of tooth 302 crosses tooth 301.
   c.segments.push_back({600, 605});
-  EXPECT_FALSE(sweep_segments(c.points, c.segments).complete);
+  const SweepResult result = sweep_segments(c.points, c.segments);
+  EXPECT_FALSE(result.complete);
+  EXPECT_EQ(result.conflict[1], c.segments.size() - 1);
 }
 
 TEST(SegmentSweep, ToleratesPointsThatShareAPositionAndNonFiniteOnes) {
