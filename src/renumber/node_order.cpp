@@ -167,11 +167,19 @@ class Marks {
   std::vector<std::uint8_t> mark_;
 };
 
-// Sorts visit[first, end) by increasing key (a handful of new neighbours at a time, where an
-// insertion sort beats std::sort).
+// Sorts visit[first, end) by increasing key. Mostly a handful of new neighbours at a time, where
+// an insertion sort beats std::sort; but a node may have hundreds of thousands (the corner of a
+// comb of unrefined teeth), which an insertion sort would take quadratic time over.
 template <class Key>
 void sort_new_neighbours(std::vector<VertexId>& visit, std::size_t first, std::size_t end,
                          Key key) {
+  constexpr std::size_t kInsertionSortMax = 32;
+  if (end - first > kInsertionSortMax) {
+    std::sort(visit.begin() + static_cast<std::ptrdiff_t>(first),
+              visit.begin() + static_cast<std::ptrdiff_t>(end),
+              [&key](VertexId a, VertexId b) { return key(a) < key(b); });
+    return;
+  }
   for (std::size_t j = first + 1; j < end; ++j) {
     const VertexId w = visit[j];
     const auto wk = key(w);

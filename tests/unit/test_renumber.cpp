@@ -249,6 +249,31 @@ Mesh shuffled_grid(int columns, int rows, std::uint32_t seed) {
 }
 
 // Two grids of different shapes, apart, with vertices in no triangle, all shuffled together.
+// A hub joined to every vertex of a ring of `rim` vertices, shuffled: the hub's new neighbours in
+// a scan are far more than the handful that an insertion sort orders.
+Mesh shuffled_fan(int rim, std::uint32_t seed) {
+  Mesh mesh;
+  mesh.attribute_count = 2;  // its ring position and 1 on the ring
+  for (int i = 0; i < rim; ++i) {
+    const double a = 2 * M_PI * i / rim;
+    mesh.points.push_back({std::cos(a), std::sin(a)});
+    mesh.point_attributes.insert(mesh.point_attributes.end(), {static_cast<double>(i), 1.0});
+    mesh.point_markers.push_back(1);
+  }
+  const auto hub = static_cast<VertexId>(rim);
+  mesh.points.push_back({0, 0});
+  mesh.point_attributes.insert(mesh.point_attributes.end(), {0.0, 0.0});
+  mesh.point_markers.push_back(0);
+  for (int i = 0; i < rim; ++i) {
+    mesh.triangles.push_back({hub, static_cast<VertexId>(i), static_cast<VertexId>((i + 1) % rim)});
+    mesh.triangle_regions.push_back(0);
+  }
+  link_neighbors(mesh);
+  shuffle_vertices(mesh, seed);
+  link_neighbors(mesh);
+  return mesh;
+}
+
 Mesh three_parts() {
   Mesh mesh = grid_mesh(12, 9);
   append(mesh, grid_mesh(5, 17, {100.0, 0.0}));
@@ -380,7 +405,7 @@ TEST(Renumber, EveryMethodGivesAPermutation) {
 TEST(Renumber, MeshIsUnchangedUpToThePermutation) {
   for (const RenumberMethod method : kAllMethods) {
     SCOPED_TRACE(renumber_method_name(method));
-    for (Mesh mesh : {shuffled_grid(23, 17, 5), three_parts()}) {
+    for (Mesh mesh : {shuffled_grid(23, 17, 5), three_parts(), shuffled_fan(500, 3)}) {
       const GeometricMesh before = geometric(mesh);
       const Mesh original = mesh;
       const std::vector<VertexId> new_id = renumbering_order(mesh, method);
