@@ -547,5 +547,41 @@ TEST(ExtremeGeometry, BoundaryOfAMillionVertices) {
   EXPECT_TRUE(check_orientation(triangulation, 1).empty());
 }
 
+// A million-vertex comb whose 250,000 teeth, 1 long and 2e-6 wide, run close together over their
+// whole length (no grid separates them; the hubs at its back corners see a quarter of a million
+// edges), meshed edge by edge without refinement.
+TEST(ExtremeGeometry, CombBoundaryOfAMillionVertices) {
+  constexpr int kTeeth = 250'000;
+  const double w = 0.5 / kTeeth;
+  Domain domain;
+  std::vector<VertexId> loop;
+  for (int k = 0; k < kTeeth; ++k) {
+    const double left = 2 * w * k;
+    for (const Point p : {Point{left, -1}, Point{left + w, -1}, Point{left + w, 0}})
+      loop.push_back(domain.add_vertex(p));
+    if (k + 1 < kTeeth) loop.push_back(domain.add_vertex({left + 2 * w, 0}));
+  }
+  loop.push_back(domain.add_vertex({1 - w, 1}));
+  loop.push_back(domain.add_vertex({0, 1}));
+  const std::size_t n = loop.size();
+  for (std::size_t i = 0; i < n; ++i) domain.add_edge(loop[i], loop[(i + 1) % n]);
+  MeshOptions options;
+  options.refine.mode = RefineMode::kNone;
+  options.discretize.size = 4.0;  // about one sub-edge per edge
+  const double start = process_seconds();
+  const MeshResult result = generate(domain, options);
+  std::printf("[ comb ] %zu vertices, %zu triangles, %.3f s\n", result.mesh.points.size(),
+              result.mesh.triangles.size(), process_seconds() - start);
+  const Mesh& mesh = result.mesh;
+  // Boundary nodes only (the back's long left side, next to tiny edges, gets one more).
+  EXPECT_GE(mesh.points.size(), n);
+  EXPECT_LE(mesh.points.size(), n + 4);
+  EXPECT_EQ(mesh.triangles.size(), mesh.points.size() - 2);
+  EXPECT_EQ(mesh.segments.size(), mesh.points.size());
+  const Triangulation triangulation = rebuilt(mesh);
+  EXPECT_TRUE(check_topology(triangulation, 1).empty());
+  EXPECT_TRUE(check_orientation(triangulation, 1).empty());
+}
+
 }  // namespace
 }  // namespace planemesh
