@@ -405,10 +405,6 @@ Incidence incidence(std::size_t keys, ForEachPair&& for_each_pair) {
 constexpr double kOffsetBounds = 2.0;
 constexpr double kStripReach = 3.0;
 
-// Pairs of tree nodes the descent may visit per chord, node and cap before the strips are shown
-// clear otherwise: a few times what boxes of sub-edges that lie apart ask for.
-constexpr std::size_t kPairsPerItem = 64;
-
 class FaithfulnessTest {
  public:
   FaithfulnessTest(const Domain& domain, const Discretization& result)
@@ -481,11 +477,13 @@ class FaithfulnessTest {
 
   [[nodiscard]] bool has_caps() const { return !caps_.caps.empty(); }
 
-  // Pairs of tree nodes for the descent: all of them without strips, whose boxes alone are
-  // tested otherwise.
-  [[nodiscard]] std::size_t budget() const {
+  // Pairs of tree nodes for the descent: all of them without strips, where nothing else would
+  // test the caps.
+  [[nodiscard]] std::size_t budget(std::size_t pairs_per_item) const {
     const bool strips = std::any_of(off_line_.begin(), off_line_.end(), [](bool b) { return b; });
-    return strips ? kPairsPerItem * (probes_.size() + caps_.caps.size()) : kUnlimited;
+    const std::size_t items = probes_.size() + caps_.caps.size();
+    if (!strips || pairs_per_item > kUnlimited / items) return kUnlimited;
+    return pairs_per_item * items;
   }
 
   // Runs the descent; returns false when it stopped at the budget.
@@ -831,11 +829,11 @@ class FaithfulnessTest {
 
 }  // namespace
 
-std::vector<EdgeId> edges_with_unfaithful_chords(const Domain& domain,
-                                                 const Discretization& result) {
+std::vector<EdgeId> edges_with_unfaithful_chords(const Domain& domain, const Discretization& result,
+                                                 std::size_t descent_pairs_per_item) {
   FaithfulnessTest test(domain, result);
   if (!test.has_caps()) return {};
-  if (!test.test_all(test.budget())) {
+  if (!test.test_all(test.budget(descent_pairs_per_item))) {
     if (!test.any_unfaithful() && test.clear_without_descent()) return {};
     test.forget();
     test.test_all(kUnlimited);

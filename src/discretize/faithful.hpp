@@ -5,6 +5,7 @@
 // change their nesting or turn inside out.
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 #include "planemesh/discretize.hpp"
@@ -22,7 +23,15 @@ namespace planemesh::detail {
 // vanish when it keeps no new node. Only curved edges and such straight ones are named; another
 // edge's chord or node that meets their caps names its own edge too when it is one of them. The
 // edges come sorted.
-[[nodiscard]] std::vector<EdgeId> edges_with_unfaithful_chords(const Domain& domain,
-                                                               const Discretization& result);
+//
+// The tests are found by descending two trees of boxes, which visits pairs in the square of the
+// chords where many long ones lie close together (the sides of a star polygon). When straight
+// edges have strips, the descent stops after `descent_pairs_per_item` pairs of tree nodes per
+// chord, node and cap, and the strips are shown clear another way, or else the descent runs to
+// its end: the edges named are the same for any value.
+inline constexpr std::size_t kDescentPairsPerItem = 16;
+[[nodiscard]] std::vector<EdgeId> edges_with_unfaithful_chords(
+    const Domain& domain, const Discretization& result,
+    std::size_t descent_pairs_per_item = kDescentPairsPerItem);
 
 }  // namespace planemesh::detail

@@ -10,6 +10,7 @@
 #include <numeric>
 #include <random>
 
+#include "discretize/faithful.hpp"
 #include "planemesh/discretize.hpp"
 #include "planemesh/domain.hpp"
 #include "planemesh/error.hpp"
@@ -795,6 +796,176 @@ TEST(Discretize, StraightEdgesWithinUlpsOfEachOtherKeepTheirChordsApart) {
   }
 }
 
+// A star polygon of `corners` vertices, alternately on the circle of radius 1 and of radius
+// `inner` around `centre`: its sides converge on the centre, so the boxes of their sub-edges
+// there each meet those of most other sides.
+Domain star_polygon(std::size_t corners, double inner, Point centre = {0, 0}) {
+  Domain d;
+  for (std::size_t i = 0; i < corners; ++i) {
+    const double a = 2 * kPi * static_cast<double>(i) / static_cast<double>(corners);
+    const double r = i % 2 == 0 ? 1.0 : inner;
+    d.add_vertex({centre.x + r * std::cos(a), centre.y + r * std::sin(a)});
+  }
+  const auto first = static_cast<VertexId>(d.vertices.size() - corners);
+  for (std::size_t i = 0; i < corners; ++i) {
+    d.add_edge(first + static_cast<VertexId>(i), first + static_cast<VertexId>((i + 1) % corners));
+  }
+  return d;
+}
+
+// Every straight edge of `d` split into `sub_edges` at its rounded points, each coordinate of a
+// new node then moved by up to `ulps` ulps at random where it still advances along the edge's
+// main axis: chords that stray onto their neighbours' where edges run within ulps of each
+// other. A curved edge keeps its single chord.
+Discretization nudged_discretization(const Domain& d, std::uint32_t sub_edges, int ulps,
+                                     std::mt19937_64& rng) {
+  Discretization result;
+  for (VertexId v = 0; v < d.vertices.size(); ++v) {
+    result.nodes.push_back({d.vertices[v].position, d.vertices[v].weight, v, kInvalid, 0.0});
+  }
+  result.edges.resize(d.edges.size());
+  std::uniform_int_distribution<int> step(-ulps, ulps);
+  const auto nudge = [&](double x) {
+    const int k = step(rng);
+    for (int i = 0; i < std::abs(k); ++i) x = std::nextafter(x, k > 0 ? 1e300 : -1e300);
+    return x;
+  };
+  for (EdgeId e = 0; e < d.edges.size(); ++e) {
+    const Curve curve = d.curve(e);
+    const Point from = curve.start();
+    const Point to = curve.end();
+    const bool along_x = std::abs(to.x - from.x) >= std::abs(to.y - from.y);
+    const double direction = (along_x ? to.x - from.x : to.y - from.y) > 0 ? 1.0 : -1.0;
+    const auto ahead = [&](Point p, Point q) {
+      return direction * ((along_x ? q.x : q.y) - (along_x ? p.x : p.y)) > 0;
+    };
+    const std::uint32_t count = curve.is_straight() ? sub_edges : 1;
+    EdgeDiscretization& record = result.edges[e];
+    record.discretized = true;
+    record.new_nodes = count - 1;
+    record.first_node = static_cast<std::uint32_t>(result.nodes.size());
+    record.first_segment = static_cast<std::uint32_t>(result.segments.size());
+    std::uint32_t previous = d.edges[e].first;
+    double previous_s = 0.0;
+    for (std::uint32_t k = 1; k <= count; ++k) {
+      const double s = static_cast<double>(k) / count;
+      std::uint32_t node = d.edges[e].second;
+      if (k < count) {
+        const Point exact = curve.point(s);
+        const Point next = curve.point(static_cast<double>(k + 1) / count);
+        const Point moved{nudge(exact.x), nudge(exact.y)};
+        const Point before = result.nodes[previous].position;
+        const Point p = ahead(before, moved) && ahead(moved, next) ? moved : exact;
+        EXPECT_TRUE(ahead(before, p) && ahead(p, next)) << "edge " << e << " node " << k;
+        node = static_cast<std::uint32_t>(result.nodes.size());
+        result.nodes.push_back({p, 1.0, kInvalid, e, s});
+      }
+      result.segments.push_back({previous, node, e, previous_s, s});
+      previous = node;
+      previous_s = s;
+    }
+  }
+  return result;
+}
+
+// A triangle with a corner of `angle` radians at `apex`, its sides 1 and 0.75 long. Near 1, its
+// two sides there lie within an ulp of each other for about an ulp / angle from the apex, and
+// apart by far more than an ulp elsewhere.
+Domain needle(Point apex, double angle) {
+  Domain d;
+  d.add_vertex(apex);
+  d.add_vertex({apex.x + 1, apex.y});
+  d.add_vertex({apex.x + 0.75, apex.y + 0.75 * angle});
+  for (VertexId v = 0; v < 3; ++v) d.add_edge(v, (v + 1) % 3);
+  return d;
+}
+
+// A triangle with slanted sides and an isolated vertex an ulp above the midpoint of its first
+// side.
+Domain triangle_with_a_vertex_off_a_side() {
+  Domain d;
+  d.add_vertex({0, 0});
+  d.add_vertex({3, 1});
+  d.add_vertex({1, 3});
+  for (VertexId v = 0; v < 3; ++v) d.add_edge(v, (v + 1) % 3);
+  d.add_vertex({1.5, std::nextafter(0.5, 1.0)});
+  return d;
+}
+
+// A triangle with slanted sides and an arc beside its first side between the same vertices:
+// with one sub-edge, the arc's chord lies on that side.
+Domain triangle_with_a_lens() {
+  Domain d;
+  d.add_vertex({0, 0});
+  d.add_vertex({3, 1});
+  d.add_vertex({1, 3});
+  for (VertexId v = 0; v < 3; ++v) d.add_edge(v, (v + 1) % 3);
+  d.add_edge(1, 0, CircularArcShape{0.2});
+  return d;
+}
+
+TEST(Discretize, StripsShownClearWithoutTheDescentNameTheSameEdges) {
+  // The descent of the box trees stops at once with no pair to spare, so the strips are shown
+  // clear by the queries along the chords, or the descent runs after all: either way the edges
+  // named must be those of the full descent, on nudged nodes that cross and touch chords of
+  // other edges (a vertex an ulp off an edge, or of a needle that close to the other side) and
+  // of an adjacent edge only (a needle whose far corners lie well apart), or meet a node that
+  // ends no segment or an arc's chord, and on clean discretisations of a star.
+  struct Case {
+    Domain domain;
+    std::uint32_t most_sub_edges;
+  };
+  const std::vector<Case> cases = {{near_overlapping_edges(0.0), 12},
+                                   {near_overlapping_edges(1e6), 12},
+                                   {needle({1, 1}, 1e-15), 12},
+                                   {needle({1, 1}, 1e-12), 20000},
+                                   {triangle_with_a_vertex_off_a_side(), 12},
+                                   {triangle_with_a_lens(), 12},
+                                   {star_polygon(40, 1e-3), 12}};
+  std::mt19937_64 rng(20251223);
+  for (const Case& c : cases) {
+    std::size_t named = 0;
+    std::size_t clear = 0;
+    for (int trial = 0; trial < 40; ++trial) {
+      const auto sub_edges = static_cast<std::uint32_t>(
+          std::uniform_int_distribution<std::uint32_t>(1, c.most_sub_edges)(rng));
+      const Discretization result = nudged_discretization(c.domain, sub_edges, trial % 4, rng);
+      const std::vector<EdgeId> full = detail::edges_with_unfaithful_chords(
+          c.domain, result, std::numeric_limits<std::size_t>::max());
+      EXPECT_EQ(detail::edges_with_unfaithful_chords(c.domain, result, 0), full)
+          << c.domain.vertices[0].position.x << ", trial " << trial;
+      (full.empty() ? clear : named) += 1;
+    }
+    std::printf("%zu named, %zu clear\n", named, clear);
+  }
+}
+
+TEST(Discretize, NearOverlappingEdgesBesideAStarAreStillThinned) {
+  // The star's sides come first and use up the descent's pairs before it reaches the
+  // near-overlapping edges, which must still lose the nodes that would land on the vertical
+  // edge's chords.
+  Domain d = star_polygon(2000, 0.01, {10, 0});
+  const std::size_t star_edges = d.edges.size();
+  const Domain sliver = near_overlapping_edges(0.0);
+  const auto offset = static_cast<VertexId>(d.vertices.size());
+  for (const DomainVertex& v : sliver.vertices) d.add_vertex(v.position);
+  for (const DomainEdge& e : sliver.edges) d.add_edge(offset + e.first, offset + e.second);
+  DiscretizeOptions options;
+  options.size = 0.2;
+  const Discretization result = discretize(d, options);
+  expect_consistent(d, result);
+  for (EdgeId e = 0; e < star_edges; ++e) EXPECT_EQ(result.edges[e].new_nodes, 4u) << e;
+  EXPECT_GE(result.edges[star_edges + 3].new_nodes, 10u);
+  EXPECT_LT(result.edges[star_edges + 2].new_nodes, 3u);
+  const std::uint32_t first = result.edges[star_edges].first_segment;
+  for (std::uint32_t i = first; i < result.segments.size(); ++i) {
+    for (std::uint32_t j = i + 1; j < result.segments.size(); ++j) {
+      EXPECT_FALSE(chords_touch(result, result.segments[i], result.segments[j]))
+          << "segments " << i << " and " << j;
+    }
+  }
+}
+
 TEST(Discretize, NodesRoundedOntoTheFarVertexAreRefused) {
   // Near 1e6 the two slanted sides are within rounding of the vertices an ulp apart at the top
   // left, so they keep no new node; the two requested nodes go to the side an ulp long, where
@@ -990,6 +1161,16 @@ TEST(Discretize, AMillionBoundaryNodesTakeWellUnderASecond) {
     EXPECT_LT(square, 1.0);
     EXPECT_LT(arcs, 3.0);
     EXPECT_LT(many, 1.0);
+  }
+}
+
+TEST(Discretize, StarOfTenThousandSidesTakesWellUnderASecond) {
+  // Ten sub-edges on each side, all with strips (their rounded nodes leave the lines): 2.6 s
+  // when every pair of boxes that meet was tested, typically 0.15 s now.
+  const double seconds = seconds_for(star_polygon(10000, 0.01), {}, 100000);
+  std::printf("star of 10000 sides, 90000 new nodes: %.3f s\n", seconds);
+  if (kOptimized && !kSanitized) {
+    EXPECT_LT(seconds, 1.0);
   }
 }
 
