@@ -21,25 +21,25 @@
 //
 // Boxes do not separate long slanted chords that lie close together: the sides of a star
 // polygon converging on its centre each meet the boxes of a share of all the others, and the
-// pairs grow with the square of the sides. So the descent stops after a few pairs per item, and
-// when it has found nothing by then, the strips are shown clear another way, with every pair the
-// descent would test as positive among the pairs tested; if any is, the descent runs again to
-// its end, so the answer is always the descent's own. The nodes of an edge with strips are
-// checked to lie within twice its rounding bound of its line, so its strips lie within three
-// bounds of their chords, and its chords within three bounds of the edge:
+// pairs grow with the square of the sides. So when there are strips the descent stops after a
+// few pairs per item, and when it has found nothing by then, the strips are shown clear another
+// way, which tests among others every pair the descent would find positive; if any is, the
+// descent runs again to its end, so the answer is always the descent's own. The nodes of an
+// edge with strips are checked to lie within twice its rounding bound of its line, so its
+// strips lie within three bounds of their chords, and its chords within three of the edge:
 //  - a node in a strip, an end of a chord on a strip's chord, or an end of a strip's chord on
-//    another chord lies within that distance of the chord, and a tree of the nodes, split at
-//    medians, finds it by a query along the chord that prunes what lies beyond it;
-//  - two straight chords that cross at a point inside both lie within the rounding bounds of
-//    their edges. Edges of a valid domain that share no vertex are apart by their distance,
-//    which two segments that do not meet reach at an end of one of them: a query of the
-//    domain's vertices along each edge shows them further apart than the bounds. Two edges that
-//    share a vertex v come that close only within (bound of one + bound of the other) / sin of
-//    their angle of v, and their chords there are tested in pairs. The chords of one straight
-//    edge advance along its main axis, so only consecutive ones meet, at their common node;
-//  - the pairs of a curved edge's chord or cap are tested through boxes as before.
-// Every filter there runs in floating point with a bound on its rounding many times the true
-// one, so that it can only let too much through; the decisions stay with the exact tests.
+//    another chord lies within that distance of a straight chord, and a tree of the nodes, split
+//    at medians, finds it by a query along the chord that prunes what lies beyond;
+//  - two straight chords that cross at a point inside both lie within three bounds of their
+//    edges there. Edges of a valid domain without a common vertex are as far apart as the
+//    nearest end of one is from the other, so a query of the vertices along each edge shows
+//    them further apart than that. Points that close to two edges with a common vertex v lie
+//    within (sum of the distances) / (sine of their angle) of v, and the chords that reach
+//    that far from v are tested in pairs. The chords of one straight edge advance along its
+//    main axis, so only consecutive ones meet, at their common node;
+//  - the pairs with a curved edge's chord or cap are tested through boxes as in the descent.
+// The filters run in floating point with bounds on their rounding above the true ones, so that
+// they can only let too much through; the decisions stay with the exact tests.
 #include "discretize/faithful.hpp"
 
 #include <algorithm>
@@ -398,10 +398,10 @@ Incidence incidence(std::size_t keys, ForEachPair&& for_each_pair) {
   return lists;
 }
 
-// The new nodes of an edge with strips are shown to lie within this many of its rounding bounds
-// of its line. A strip then lies within 2^(1/2) times that of its chord (the ends of the chord
-// leave the line by at most 2^(1/2) times their distance along the minor axis), and the chord
-// within as much of its edge: within this many bounds.
+// The new nodes of an edge with strips are shown to lie within kOffsetBounds of its rounding
+// bounds of its line. Its strips then lie within 2^(1/2) times that of their chords (the ends
+// of a chord are at most 2^(1/2) times as far from the line along the minor axis as across it),
+// and its chords within as much of the edge: within kStripReach bounds.
 constexpr double kOffsetBounds = 2.0;
 constexpr double kStripReach = 3.0;
 

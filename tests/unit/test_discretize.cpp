@@ -868,9 +868,9 @@ Discretization nudged_discretization(const Domain& d, std::uint32_t sub_edges, i
   return result;
 }
 
-// A triangle with a corner of `angle` radians at `apex`, its sides 1 and 0.75 long. Near 1, its
-// two sides there lie within an ulp of each other for about an ulp / angle from the apex, and
-// apart by far more than an ulp elsewhere.
+// A triangle with a corner of `angle` radians at `apex`, its sides 1 and 0.75 long. With the
+// apex at (1, 1), the two sides there lie within an ulp of each other up to about 2e-16 / angle
+// from it, and for an angle well above 1e-14 apart by far more than an ulp elsewhere.
 Domain needle(Point apex, double angle) {
   Domain d;
   d.add_vertex(apex);
@@ -914,18 +914,18 @@ TEST(Discretize, StripsShownClearWithoutTheDescentNameTheSameEdges) {
   struct Case {
     Domain domain;
     std::uint32_t most_sub_edges;
+    bool clean;
   };
-  const std::vector<Case> cases = {{near_overlapping_edges(0.0), 12},
-                                   {near_overlapping_edges(1e6), 12},
-                                   {needle({1, 1}, 1e-15), 12},
-                                   {needle({1, 1}, 1e-12), 20000},
-                                   {triangle_with_a_vertex_off_a_side(), 12},
-                                   {triangle_with_a_lens(), 12},
-                                   {star_polygon(40, 1e-3), 12}};
+  const std::vector<Case> cases = {{near_overlapping_edges(0.0), 12, false},
+                                   {near_overlapping_edges(1e6), 12, false},
+                                   {needle({1, 1}, 1e-15), 12, false},
+                                   {needle({1, 1}, 1e-12), 20000, false},
+                                   {triangle_with_a_vertex_off_a_side(), 12, false},
+                                   {triangle_with_a_lens(), 12, false},
+                                   {star_polygon(40, 1e-3), 12, true}};
   std::mt19937_64 rng(20251223);
   for (const Case& c : cases) {
     std::size_t named = 0;
-    std::size_t clear = 0;
     for (int trial = 0; trial < 40; ++trial) {
       const auto sub_edges = static_cast<std::uint32_t>(
           std::uniform_int_distribution<std::uint32_t>(1, c.most_sub_edges)(rng));
@@ -934,9 +934,13 @@ TEST(Discretize, StripsShownClearWithoutTheDescentNameTheSameEdges) {
           c.domain, result, std::numeric_limits<std::size_t>::max());
       EXPECT_EQ(detail::edges_with_unfaithful_chords(c.domain, result, 0), full)
           << c.domain.vertices[0].position.x << ", trial " << trial;
-      (full.empty() ? clear : named) += 1;
+      if (!full.empty()) ++named;
     }
-    std::printf("%zu named, %zu clear\n", named, clear);
+    if (c.clean) {
+      EXPECT_EQ(named, 0u);
+    } else {
+      EXPECT_GT(named, 0u) << c.domain.vertices[0].position.x;
+    }
   }
 }
 
