@@ -668,7 +668,7 @@ class FaithfulnessTest {
     for (std::uint32_t j = 0; j < result_.segments.size(); ++j) {
       if (!straight_chord(j)) continue;
       const BoundarySegment& chord = result_.segments[j];
-      const std::uint32_t strip = cap_of_segment_.empty() ? kNoCap : cap_of_segment_[j];
+      const std::uint32_t strip = cap_of_segment_[j];
       const double width = strip == kNoCap ? 0.0 : kStripReach * rounding_[chord.edge];
       const bool clear = nodes.near_segment(
           result_.nodes[chord.first].position, result_.nodes[chord.second].position, width,
@@ -765,8 +765,9 @@ class FaithfulnessTest {
     return radius * (1 + kFilterSlack);
   }
 
-  // The chords of straight edge e from its vertex v on that come within `radius` of v along the
-  // edge's main axis, nearest first: one past them, the rest do not.
+  // Calls visit(j) for the chords j of straight edge e from its vertex v on while they come
+  // within `radius` of v along the edge's main axis (the later ones lie further), until visit
+  // returns false; returns false then.
   template <class Visit>
   bool for_each_chord_near(VertexId v, EdgeId e, double radius, Visit&& visit) const {
     const DomainEdge& edge = domain_.edges[e];
