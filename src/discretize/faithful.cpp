@@ -299,13 +299,12 @@ bool may_come_near(const BoundingBox& box, Point a, Point b, double width) {
 // of its box's longer side, so that a query prunes every branch beyond the segment's reach.
 class PointTree {
  public:
-  PointTree(const Discretization& result, std::vector<std::uint32_t> nodes)
-      : ids_(std::move(nodes)) {
-    if (ids_.empty()) return;
-    positions_.reserve(ids_.size());
-    branches_.reserve(4 * (ids_.size() / kLeafSize + 1));
-    build(result, 0, static_cast<std::uint32_t>(ids_.size()));
-    for (const std::uint32_t id : ids_) positions_.push_back(result.nodes[id].position);
+  PointTree(const Discretization& result, const std::vector<std::uint32_t>& nodes) {
+    if (nodes.empty()) return;
+    entries_.reserve(nodes.size());
+    for (const std::uint32_t id : nodes) entries_.push_back({result.nodes[id].position, id});
+    branches_.reserve(4 * (nodes.size() / kLeafSize + 1));
+    build(0, static_cast<std::uint32_t>(entries_.size()));
   }
 
   // Calls visit(node) for the nodes that may lie within `width` of the segment ab (at least all
@@ -313,7 +312,8 @@ class PointTree {
   template <class Visit>
   bool near_segment(Point a, Point b, double width, Visit&& visit) const {
     if (branches_.empty()) return true;
-    std::array<std::uint32_t, 2 * std::numeric_limits<std::uint32_t>::digits> stack{};
+    // Only the entries below `size` are read, each after it is written.
+    std::array<std::uint32_t, 2 * std::numeric_limits<std::uint32_t>::digits> stack;
     std::size_t size = 0;
     stack[size++] = 0;
     while (size > 0) {
@@ -322,8 +322,8 @@ class PointTree {
       if (!may_come_near(branch.box, a, b, width)) continue;
       if (branch.right == 0) {
         for (std::uint32_t i = branch.begin; i < branch.end; ++i) {
-          const Point p = positions_[i];
-          if (may_come_near({p, p}, a, b, width) && !visit(ids_[i])) return false;
+          const Point p = entries_[i].position;
+          if (may_come_near({p, p}, a, b, width) && !visit(entries_[i].id)) return false;
         }
         continue;
       }
@@ -336,7 +336,12 @@ class PointTree {
  private:
   static constexpr std::uint32_t kLeafSize = 8;
 
-  // The nodes ids_[begin, end); the left branch follows its parent, `right` is 0 at a leaf.
+  struct Entry {
+    Point position;
+    std::uint32_t id = 0;
+  };
+
+  // The nodes entries_[begin, end); the left branch follows its parent, `right` is 0 at a leaf.
   struct Branch {
     BoundingBox box;
     std::uint32_t begin = 0;
@@ -344,34 +349,29 @@ class PointTree {
     std::uint32_t right = 0;
   };
 
-  std::uint32_t build(const Discretization& result, std::uint32_t begin, std::uint32_t end) {
+  std::uint32_t build(std::uint32_t begin, std::uint32_t end) {
     const auto index = static_cast<std::uint32_t>(branches_.size());
-    const Point first = result.nodes[ids_[begin]].position;
-    BoundingBox box{first, first};
+    BoundingBox box{entries_[begin].position, entries_[begin].position};
     for (std::uint32_t i = begin + 1; i < end; ++i) {
-      const Point p = result.nodes[ids_[i]].position;
-      box = merged(box, {p, p});
+      box = merged(box, {entries_[i].position, entries_[i].position});
     }
     branches_.push_back({box, begin, end, 0});
     if (end - begin <= kLeafSize) return index;
     const bool along_x = box.width() >= box.height();
     const std::uint32_t middle = begin + (end - begin) / 2;
-    std::nth_element(ids_.begin() + begin, ids_.begin() + middle, ids_.begin() + end,
-                     [&](std::uint32_t i, std::uint32_t j) {
-                       const Point p = result.nodes[i].position;
-                       const Point q = result.nodes[j].position;
-                       const double u = along_x ? p.x : p.y;
-                       const double v = along_x ? q.x : q.y;
-                       return u < v || (u == v && i < j);
+    std::nth_element(entries_.begin() + begin, entries_.begin() + middle, entries_.begin() + end,
+                     [&](const Entry& p, const Entry& q) {
+                       const double u = along_x ? p.position.x : p.position.y;
+                       const double v = along_x ? q.position.x : q.position.y;
+                       return u < v || (u == v && p.id < q.id);
                      });
-    build(result, begin, middle);
-    const std::uint32_t right = build(result, middle, end);
+    build(begin, middle);
+    const std::uint32_t right = build(middle, end);
     branches_[index].right = right;
     return index;
   }
 
-  std::vector<std::uint32_t> ids_;
-  LargeArray<Point> positions_;  // of ids_, in their order
+  LargeArray<Entry> entries_;
   LargeArray<Branch> branches_;
 };
 
@@ -658,7 +658,7 @@ class FaithfulnessTest {
   [[nodiscard]] bool strips_clear_of_nodes() const {
     std::vector<std::uint32_t> all(result_.nodes.size());
     std::iota(all.begin(), all.end(), 0u);
-    const PointTree nodes(result_, std::move(all));
+    const PointTree nodes(result_, all);
     const Incidence segments_at = incidence(result_.nodes.size(), [&](auto&& add) {
       for (std::uint32_t j = 0; j < result_.segments.size(); ++j) {
         add(result_.segments[j].first, j);
@@ -707,7 +707,7 @@ class FaithfulnessTest {
     for (VertexId v = 0; v < domain_.vertices.size(); ++v) {
       if (!edges_at.of(v).empty()) vertices.push_back(static_cast<std::uint32_t>(v));
     }
-    const PointTree tree(result_, std::move(vertices));
+    const PointTree tree(result_, vertices);
     for (EdgeId e = 0; e < domain_.edges.size(); ++e) {
       if (!straight_and_discretized(e)) continue;
       const DomainEdge& edge = domain_.edges[e];
