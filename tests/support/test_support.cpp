@@ -45,6 +45,18 @@ std::vector<Point> circle_points(std::size_t count, double radius, Point centre)
   return points;
 }
 
+std::vector<Point> comb_points(int teeth) {
+  const double w = 0.5 / teeth;
+  std::vector<Point> points;
+  for (int k = 0; k < teeth; ++k) {
+    const double left = 2 * w * k;
+    points.insert(points.end(), {{left, -1}, {left + w, -1}, {left + w, 0}});
+    if (k + 1 < teeth) points.push_back({left + 2 * w, 0});
+  }
+  points.insert(points.end(), {{1 - w, 1}, {0, 1}});
+  return points;
+}
+
 std::vector<Point> convex_hull_with_collinear(std::vector<Point> points) {
   std::sort(points.begin(), points.end(),
             [](const Point& a, const Point& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });

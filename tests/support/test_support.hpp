@@ -23,6 +23,11 @@ std::vector<Point> random_points(std::size_t count, std::uint64_t seed, double l
 std::vector<Point> grid_points(int columns, int rows, double spacing = 1.0, Point origin = {});
 // Points on a circle, rounded to doubles (so only nearly cocircular).
 std::vector<Point> circle_points(std::size_t count, double radius = 1.0, Point centre = {});
+// The outline of a comb, counter-clockwise: `teeth` teeth 1 long and 1/(2 teeth) wide hang from
+// a bar over y in [0, 1]. Tooth k has points 4k (its foot on the left) to 4k + 2, so as a loop
+// its right side is edge 4k + 1 and, for k > 0, its left side edge 4k - 1. Its long edges run
+// close together over their whole length, so no grid cell separates them.
+std::vector<Point> comb_points(int teeth);
 
 // The convex hull vertices in counter-clockwise order, collinear boundary points included,
 // computed by Andrew's monotone chain with the exact orient2d. Independent of the library's

@@ -381,25 +381,9 @@ TEST(Validate, CollinearOverlapIsReportedThroughTheVertices) {
   EXPECT_EQ(found[1]->edges, (std::vector<EdgeId>{0}));
 }
 
-// A comb of `teeth` teeth 1 long and 1/(2 teeth) wide, hanging from a bar over y in [0, 1],
-// counter-clockwise from the foot of the first tooth. Tooth k has vertices 4k (its foot on the
-// left) to 4k + 2; its right side is edge 4k + 1 and, for k > 0, its left side edge 4k - 1. Its
-// long edges run close together over their whole length, so no grid cell separates them.
-std::vector<Point> comb(int teeth) {
-  const double w = 0.5 / teeth;
-  std::vector<Point> points;
-  for (int k = 0; k < teeth; ++k) {
-    const double left = 2 * w * k;
-    points.insert(points.end(), {{left, -1}, {left + w, -1}, {left + w, 0}});
-    if (k + 1 < teeth) points.push_back({left + 2 * w, 0});
-  }
-  points.insert(points.end(), {{1 - w, 1}, {0, 1}});
-  return points;
-}
-
 TEST(Validate, CombOfManyTeethIsValid) {
   Domain d;
-  add_loop(d, comb(20000));
+  add_loop(d, testing::comb_points(20000));
   const DomainReport report = validate(d);
   EXPECT_TRUE(report.ok()) << all_messages(report).substr(0, 2000);
 }
@@ -407,7 +391,7 @@ TEST(Validate, CombOfManyTeethIsValid) {
 TEST(Validate, EveryTeethCrossingOfAStraightEdgeIsNamed) {
   constexpr int kTeeth = 500;
   Domain d;
-  add_loop(d, comb(kTeeth));
+  add_loop(d, testing::comb_points(kTeeth));
   const double w = 0.5 / kTeeth;
   // From inside tooth 200 to inside tooth 202: across four sides.
   const VertexId a = d.add_vertex({400 * w + 0.5 * w, -0.5});
@@ -429,7 +413,7 @@ TEST(Validate, EveryTeethCrossingOfAStraightEdgeIsNamed) {
 TEST(Validate, CrossingInADenseCombIsNamedAlone) {
   constexpr int kTeeth = 50000;
   Domain d;
-  add_loop(d, comb(kTeeth));
+  add_loop(d, testing::comb_points(kTeeth));
   const double w = 0.5 / kTeeth;
   const VertexId a = d.add_vertex({1000 * w + 0.5 * w, -0.5});
   const VertexId b = d.add_vertex({1004 * w + 0.5 * w, -0.5});
@@ -443,7 +427,7 @@ TEST(Validate, CrossingInADenseCombIsNamedAlone) {
 TEST(Validate, VertexOnOneToothOfAComb) {
   constexpr int kTeeth = 2000;
   Domain d;
-  const std::vector<Point> outline = comb(kTeeth);
+  const std::vector<Point> outline = testing::comb_points(kTeeth);
   add_loop(d, outline);
   const VertexId on = d.add_vertex({outline[4 * 700 + 1].x, -0.5});  // on tooth 700's right side
   const DomainReport report = validate(d);
@@ -456,7 +440,7 @@ TEST(Validate, VertexOnOneToothOfAComb) {
 TEST(Validate, ArcAcrossTheTeethOfACombCrossesEachSide) {
   constexpr int kTeeth = 1000;
   Domain d;
-  const std::vector<EdgeId> outline = add_loop(d, comb(kTeeth));
+  const std::vector<EdgeId> outline = add_loop(d, testing::comb_points(kTeeth));
   const VertexId a = d.add_vertex({-0.25, -0.5});
   const VertexId b = d.add_vertex({1.25, -0.5});
   const EdgeId arc = d.add_edge(a, b, CircularArcShape{0.05}, FilledSide::kBoth);

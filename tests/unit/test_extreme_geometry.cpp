@@ -548,21 +548,13 @@ TEST(ExtremeGeometry, BoundaryOfAMillionVertices) {
 }
 
 // A million-vertex comb whose 250,000 teeth, 1 long and 2e-6 wide, run close together over their
-// whole length (no grid separates them; the hubs at its back corners see a quarter of a million
-// edges), meshed edge by edge without refinement.
+// whole length (no grid separates them; its back corners are triangle corners a quarter of a
+// million times), meshed edge by edge without refinement.
 TEST(ExtremeGeometry, CombBoundaryOfAMillionVertices) {
   constexpr int kTeeth = 250'000;
-  const double w = 0.5 / kTeeth;
   Domain domain;
   std::vector<VertexId> loop;
-  for (int k = 0; k < kTeeth; ++k) {
-    const double left = 2 * w * k;
-    for (const Point p : {Point{left, -1}, Point{left + w, -1}, Point{left + w, 0}})
-      loop.push_back(domain.add_vertex(p));
-    if (k + 1 < kTeeth) loop.push_back(domain.add_vertex({left + 2 * w, 0}));
-  }
-  loop.push_back(domain.add_vertex({1 - w, 1}));
-  loop.push_back(domain.add_vertex({0, 1}));
+  for (const Point p : testing::comb_points(kTeeth)) loop.push_back(domain.add_vertex(p));
   const std::size_t n = loop.size();
   for (std::size_t i = 0; i < n; ++i) domain.add_edge(loop[i], loop[(i + 1) % n]);
   MeshOptions options;

@@ -227,14 +227,7 @@ TEST(Pipeline, RepairSplitsATeethSideOfACombAtAVertex) {
   const double w = 0.5 / kTeeth;
   Domain domain;
   std::vector<VertexId> loop;
-  for (int k = 0; k < kTeeth; ++k) {
-    const double left = 2 * w * k;
-    for (const Point p : {Point{left, -1}, Point{left + w, -1}, Point{left + w, 0}})
-      loop.push_back(domain.add_vertex(p));
-    if (k + 1 < kTeeth) loop.push_back(domain.add_vertex({left + 2 * w, 0}));
-  }
-  loop.push_back(domain.add_vertex({1 - w, 1}));
-  loop.push_back(domain.add_vertex({0, 1}));
+  for (const Point p : testing::comb_points(kTeeth)) loop.push_back(domain.add_vertex(p));
   for (std::size_t i = 0; i < loop.size(); ++i)
     domain.add_edge(loop[i], loop[(i + 1) % loop.size()]);
   const auto on_tooth = static_cast<VertexId>(domain.vertices.size());
@@ -271,14 +264,7 @@ TEST(Pipeline, ACrossingInADenseCombIsRefusedQuickly) {
   const double w = 0.5 / kTeeth;
   Domain domain;
   std::vector<VertexId> loop;
-  for (int k = 0; k < kTeeth; ++k) {
-    const double left = 2 * w * k;
-    for (const Point p : {Point{left, -1}, Point{left + w, -1}, Point{left + w, 0}})
-      loop.push_back(domain.add_vertex(p));
-    if (k + 1 < kTeeth) loop.push_back(domain.add_vertex({left + 2 * w, 0}));
-  }
-  loop.push_back(domain.add_vertex({1 - w, 1}));
-  loop.push_back(domain.add_vertex({0, 1}));
+  for (const Point p : testing::comb_points(kTeeth)) loop.push_back(domain.add_vertex(p));
   for (std::size_t i = 0; i < loop.size(); ++i)
     domain.add_edge(loop[i], loop[(i + 1) % loop.size()]);
   const VertexId from = domain.add_vertex({2 * w * 700 + 0.5 * w, -0.5});
