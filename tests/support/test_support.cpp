@@ -57,6 +57,15 @@ std::vector<Point> comb_points(int teeth) {
   return points;
 }
 
+Domain comb_domain(int teeth) {
+  Domain domain;
+  const std::vector<Point> points = comb_points(teeth);
+  for (const Point p : points) domain.add_vertex(p);
+  const auto n = static_cast<VertexId>(points.size());
+  for (VertexId v = 0; v < n; ++v) domain.add_edge(v, (v + 1) % n);
+  return domain;
+}
+
 std::vector<Point> convex_hull_with_collinear(std::vector<Point> points) {
   std::sort(points.begin(), points.end(),
             [](const Point& a, const Point& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "planemesh/check.hpp"
+#include "planemesh/domain.hpp"
 #include "planemesh/geometry.hpp"
 #include "planemesh/triangulation.hpp"
 
@@ -28,6 +29,8 @@ std::vector<Point> circle_points(std::size_t count, double radius = 1.0, Point c
 // its right side is edge 4k + 1 and, for k > 0, its left side edge 4k - 1. Its long edges run
 // close together over their whole length, so no grid cell separates them.
 std::vector<Point> comb_points(int teeth);
+// That outline as a domain: vertex i at point i, edge i from vertex i to the next.
+Domain comb_domain(int teeth);
 
 // The convex hull vertices in counter-clockwise order, collinear boundary points included,
 // computed by Andrew's monotone chain with the exact orient2d. Independent of the library's

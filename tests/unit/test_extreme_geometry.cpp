@@ -552,11 +552,8 @@ TEST(ExtremeGeometry, BoundaryOfAMillionVertices) {
 // million times), meshed edge by edge without refinement.
 TEST(ExtremeGeometry, CombBoundaryOfAMillionVertices) {
   constexpr int kTeeth = 250'000;
-  Domain domain;
-  std::vector<VertexId> loop;
-  for (const Point p : testing::comb_points(kTeeth)) loop.push_back(domain.add_vertex(p));
-  const std::size_t n = loop.size();
-  for (std::size_t i = 0; i < n; ++i) domain.add_edge(loop[i], loop[(i + 1) % n]);
+  const Domain domain = testing::comb_domain(kTeeth);
+  const std::size_t n = domain.vertices.size();
   MeshOptions options;
   options.refine.mode = RefineMode::kNone;
   options.discretize.size = 4.0;  // about one sub-edge per edge

@@ -225,11 +225,7 @@ TEST(Pipeline, VertexOnAnEdgeIsFoundAcrossTheWholeDoubleRange) {
 TEST(Pipeline, RepairSplitsATeethSideOfACombAtAVertex) {
   constexpr int kTeeth = 500;
   const double w = 0.5 / kTeeth;
-  Domain domain;
-  std::vector<VertexId> loop;
-  for (const Point p : testing::comb_points(kTeeth)) loop.push_back(domain.add_vertex(p));
-  for (std::size_t i = 0; i < loop.size(); ++i)
-    domain.add_edge(loop[i], loop[(i + 1) % loop.size()]);
+  Domain domain = testing::comb_domain(kTeeth);
   const auto on_tooth = static_cast<VertexId>(domain.vertices.size());
   domain.add_vertex({domain.vertices[4 * 450 + 1].position.x, -0.25});  // on tooth 450
 
@@ -262,11 +258,7 @@ TEST(Pipeline, RepairSplitsATeethSideOfACombAtAVertex) {
 TEST(Pipeline, ACrossingInADenseCombIsRefusedQuickly) {
   constexpr int kTeeth = 50000;
   const double w = 0.5 / kTeeth;
-  Domain domain;
-  std::vector<VertexId> loop;
-  for (const Point p : testing::comb_points(kTeeth)) loop.push_back(domain.add_vertex(p));
-  for (std::size_t i = 0; i < loop.size(); ++i)
-    domain.add_edge(loop[i], loop[(i + 1) % loop.size()]);
+  Domain domain = testing::comb_domain(kTeeth);
   const VertexId from = domain.add_vertex({2 * w * 700 + 0.5 * w, -0.5});
   const VertexId to = domain.add_vertex({2 * w * 701 + 0.5 * w, -0.5});
   const EdgeId across = domain.add_edge(from, to, StraightShape{}, FilledSide::kBoth);
