@@ -171,7 +171,6 @@ void check_options(const ImproveOptions& options) {
   }
 }
 
-// The boundary marks and the degrees in one sweep over the edges.
 // Every per-vertex array of the stage is indexed by the triangles' and segments' vertex ids, and
 // the sweeps follow the twins: a reference out of range is refused before any of them is built.
 void check_references(const BoundaryTriangulation& boundary) {
@@ -205,6 +204,7 @@ void check_references(const BoundaryTriangulation& boundary) {
   }
 }
 
+// The boundary marks and the degrees in one sweep over the edges.
 void mark_boundary_and_count_degrees(Context& context) {
   const Triangulation& mesh = context.mesh;
   context.boundary.assign(mesh.vertex_count(), 0);
