@@ -305,31 +305,14 @@ class Checker {
     return items;
   }
 
-  struct StraightSweep {
-    bool complete = false;
-    std::vector<std::pair<VertexId, EdgeId>> vertices_on_edges;  // inside them; all when complete
-    std::array<EdgeId, 2> conflict{};  // when not complete: two edges that cross or overlap
-  };
-
-  static StraightSweep sweep_straight_edges(
+  // Finds the vertices inside straight edges, and whether two of them cross or overlap.
+  static SweepResult sweep_straight_edges(
       const Domain& domain, const std::vector<std::optional<EdgeGeometry>>& geometry) {
-    std::vector<Point> points;
-    points.reserve(domain.vertices.size());
-    for (const DomainVertex& v : domain.vertices) points.push_back(v.position);
-    std::vector<SweepSegment> segments;
-    std::vector<EdgeId> edge_of;
+    std::vector<EdgeId> straight;
     for (EdgeId e = 0; e < geometry.size(); ++e) {
-      if (!geometry[e] || !geometry[e]->curve.is_straight()) continue;
-      segments.push_back({domain.edges[e].first, domain.edges[e].second});
-      edge_of.push_back(e);
+      if (geometry[e] && geometry[e]->curve.is_straight()) straight.push_back(e);
     }
-    const SweepResult swept = sweep_segments(points, segments);
-    StraightSweep result{swept.complete, {}, {}};
-    result.vertices_on_edges.reserve(swept.points_on_segments.size());
-    for (const auto& [point, segment] : swept.points_on_segments)
-      result.vertices_on_edges.emplace_back(point, edge_of[segment]);
-    if (!swept.complete) result.conflict = {edge_of[swept.conflict[0]], edge_of[swept.conflict[1]]};
-    return result;
+    return sweep_edges(domain, straight);
   }
 
   // The straight edges go into the grid, pair by pair, only when the sweep stopped at a crossing
@@ -386,7 +369,7 @@ class Checker {
   void find_vertices_on_edges() {
     std::set<std::pair<VertexId, EdgeId>> found;
     if (!straight_in_grid())
-      found.insert(straight_.vertices_on_edges.begin(), straight_.vertices_on_edges.end());
+      found.insert(straight_.points_on_segments.begin(), straight_.points_on_segments.end());
     for (VertexId v = 0; v < domain_.vertices.size(); ++v) {
       const Point p = domain_.vertices[v].position;
       if (!std::isfinite(p.x) || !std::isfinite(p.y)) continue;
@@ -544,7 +527,7 @@ class Checker {
   double resolution_;
   std::vector<Violation>& out_;
   std::vector<Item> items_;
-  StraightSweep straight_;
+  SweepResult straight_;  // of the straight edges: (vertex, edge) pairs, a conflict of two edges
   PieceGrid grid_;
   bool too_dense_ = false;
   std::vector<std::uint32_t> incident_begin_;  // per vertex, its run of incident_edges_

@@ -230,4 +230,19 @@ SweepResult sweep_segments(std::span<const Point> points, std::span<const SweepS
   return Sweep(points, segments).run();
 }
 
+SweepResult sweep_edges(const Domain& domain, std::span<const EdgeId> edges) {
+  std::vector<Point> points;
+  points.reserve(domain.vertices.size());
+  for (const DomainVertex& v : domain.vertices) points.push_back(v.position);
+  std::vector<SweepSegment> segments;
+  segments.reserve(edges.size());
+  for (const EdgeId e : edges) segments.push_back({domain.edges[e].first, domain.edges[e].second});
+  SweepResult result = sweep_segments(points, segments);
+  for (auto& found : result.points_on_segments) found.second = edges[found.second];
+  if (!result.complete) {
+    for (std::uint32_t& s : result.conflict) s = edges[s];
+  }
+  return result;
+}
+
 }  // namespace planemesh::detail

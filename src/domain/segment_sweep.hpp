@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "planemesh/domain.hpp"
 #include "planemesh/geometry.hpp"
 
 namespace planemesh::detail {
@@ -33,5 +34,9 @@ struct SweepResult {
 // position, are left out. Points may share a position; segments that meet only at their ends
 // (at one position, whichever point is named) are fine.
 SweepResult sweep_segments(std::span<const Point> points, std::span<const SweepSegment> segments);
+
+// The sweep over some straight edges of a domain: the points are its vertices, and segments are
+// named by their edge ids.
+SweepResult sweep_edges(const Domain& domain, std::span<const EdgeId> edges);
 
 }  // namespace planemesh::detail

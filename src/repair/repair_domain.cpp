@@ -297,23 +297,15 @@ bool nearer_a(const Point& a, const Point& b, const Point& p, const Point& q) {
 // domain keeps the vertices the sweep found before it stopped, and validation names the crossing.
 std::vector<std::pair<EdgeId, VertexId>> vertices_inside_straight_edges(RepairResult& r) {
   const Domain& domain = r.domain;
-  std::vector<Point> points;
-  points.reserve(domain.vertices.size());
-  for (const DomainVertex& v : domain.vertices) points.push_back(v.position);
-  std::vector<detail::SweepSegment> segments;
-  std::vector<EdgeId> edge_of;
+  std::vector<EdgeId> straight;
   for (EdgeId e = 0; e < domain.edges.size(); ++e) {
-    const DomainEdge& edge = domain.edges[e];
-    if (!is_testable_straight_edge(domain, edge)) continue;
-    segments.push_back({edge.first, edge.second});
-    edge_of.push_back(e);
+    if (is_testable_straight_edge(domain, domain.edges[e])) straight.push_back(e);
   }
-  const detail::SweepResult swept = detail::sweep_segments(points, segments);
+  const detail::SweepResult swept = detail::sweep_edges(domain, straight);
   const auto swept_ones = [&] {
     std::vector<std::pair<EdgeId, VertexId>> found;
     found.reserve(swept.points_on_segments.size());
-    for (const auto& [point, segment] : swept.points_on_segments)
-      found.emplace_back(edge_of[segment], point);
+    for (const auto& [vertex, edge] : swept.points_on_segments) found.emplace_back(edge, vertex);
     std::sort(found.begin(), found.end());
     return found;
   };
@@ -324,14 +316,13 @@ std::vector<std::pair<EdgeId, VertexId>> vertices_inside_straight_edges(RepairRe
       kMinVisitBudget;
   double visits = 0.0;
   std::vector<std::pair<EdgeId, VertexId>> found;
-  for (EdgeId e = 0; e < domain.edges.size(); ++e) {
+  for (const EdgeId e : straight) {
     const DomainEdge& edge = domain.edges[e];
-    if (!is_testable_straight_edge(domain, edge)) continue;
     if (visits > budget) {
       r.diagnostics.push_back(
           {Diagnostic::Level::kWarning,
-           "edges " + std::to_string(r.source_edge[edge_of[swept.conflict[0]]]) + " and " +
-               std::to_string(r.source_edge[edge_of[swept.conflict[1]]]) +
+           "edges " + std::to_string(r.source_edge[swept.conflict[0]]) + " and " +
+               std::to_string(r.source_edge[swept.conflict[1]]) +
                " cross or overlap among straight edges that run too close together to compare "
                "every pair: vertices on edges beyond the crossing are not looked for"});
       return swept_ones();

@@ -381,6 +381,28 @@ TEST(Validate, CollinearOverlapIsReportedThroughTheVertices) {
   EXPECT_EQ(found[1]->edges, (std::vector<EdgeId>{0}));
 }
 
+// A straight edge at mid-height from inside tooth `tooth` of a comb of `teeth` to inside tooth
+// `tooth` + 2: across four sides.
+EdgeId add_edge_across_teeth(Domain& d, int teeth, int tooth) {
+  const double w = 0.5 / teeth;
+  const VertexId a = d.add_vertex({2 * tooth * w + 0.5 * w, -0.5});
+  const VertexId b = d.add_vertex({(2 * tooth + 4) * w + 0.5 * w, -0.5});
+  return d.add_edge(a, b, StraightShape{}, FilledSide::kBoth);
+}
+
+// The edges the crossings name beside `edge`, sorted, each crossing naming `edge` last.
+std::vector<EdgeId> crossed_by(const DomainReport& report, EdgeId edge) {
+  std::vector<EdgeId> crossed;
+  for (const Violation* v : of_kind(report, ViolationKind::kEdgeCrossing)) {
+    EXPECT_EQ(v->edges.size(), 2u) << v->message;
+    if (v->edges.size() != 2) continue;
+    EXPECT_EQ(v->edges[1], edge) << v->message;
+    crossed.push_back(v->edges[0]);
+  }
+  std::sort(crossed.begin(), crossed.end());
+  return crossed;
+}
+
 TEST(Validate, CombOfManyTeethIsValid) {
   Domain d;
   add_loop(d, testing::comb_points(20000));
@@ -392,20 +414,10 @@ TEST(Validate, EveryTeethCrossingOfAStraightEdgeIsNamed) {
   constexpr int kTeeth = 500;
   Domain d;
   add_loop(d, testing::comb_points(kTeeth));
-  const double w = 0.5 / kTeeth;
-  // From inside tooth 200 to inside tooth 202: across four sides.
-  const VertexId a = d.add_vertex({400 * w + 0.5 * w, -0.5});
-  const VertexId b = d.add_vertex({404 * w + 0.5 * w, -0.5});
-  const EdgeId across = d.add_edge(a, b, StraightShape{}, FilledSide::kBoth);
+  const EdgeId across = add_edge_across_teeth(d, kTeeth, 200);
   const DomainReport report = validate(d);
-  std::vector<EdgeId> crossed;
-  for (const Violation* v : of_kind(report, ViolationKind::kEdgeCrossing)) {
-    ASSERT_EQ(v->edges.size(), 2u);
-    EXPECT_EQ(v->edges[1], across) << v->message;
-    crossed.push_back(v->edges[0]);
-  }
-  std::sort(crossed.begin(), crossed.end());
-  EXPECT_EQ(crossed, (std::vector<EdgeId>{801, 803, 805, 807})) << all_messages(report);
+  EXPECT_EQ(crossed_by(report, across), (std::vector<EdgeId>{801, 803, 805, 807}))
+      << all_messages(report);
 }
 
 // Too many long close edges to compare pair by pair once two of them cross: the first crossing
@@ -414,10 +426,7 @@ TEST(Validate, CrossingInADenseCombIsNamedAlone) {
   constexpr int kTeeth = 50000;
   Domain d;
   add_loop(d, testing::comb_points(kTeeth));
-  const double w = 0.5 / kTeeth;
-  const VertexId a = d.add_vertex({1000 * w + 0.5 * w, -0.5});
-  const VertexId b = d.add_vertex({1004 * w + 0.5 * w, -0.5});
-  const EdgeId across = d.add_edge(a, b, StraightShape{}, FilledSide::kBoth);
+  const EdgeId across = add_edge_across_teeth(d, kTeeth, 500);
   const DomainReport report = validate(d);
   const Violation v = only(report, ViolationKind::kEdgeCrossing);
   EXPECT_EQ(v.edges, (std::vector<EdgeId>{2001, across}));
@@ -444,21 +453,13 @@ TEST(Validate, ArcAcrossTheTeethOfACombCrossesEachSide) {
   const VertexId a = d.add_vertex({-0.25, -0.5});
   const VertexId b = d.add_vertex({1.25, -0.5});
   const EdgeId arc = d.add_edge(a, b, CircularArcShape{0.05}, FilledSide::kBoth);
-  const DomainReport report = validate(d);
-  std::vector<EdgeId> crossed;
-  for (const Violation* v : of_kind(report, ViolationKind::kEdgeCrossing)) {
-    ASSERT_EQ(v->edges.size(), 2u);
-    EXPECT_EQ(v->edges[1], arc) << v->message;
-    crossed.push_back(v->edges[0]);
-  }
   std::vector<EdgeId> sides{outline.back()};  // the bar's left side is the first tooth's
   for (EdgeId k = 0; k < kTeeth; ++k) {
     if (k > 0) sides.push_back(4 * k - 1);
     sides.push_back(4 * k + 1);
   }
-  std::sort(crossed.begin(), crossed.end());
   std::sort(sides.begin(), sides.end());
-  EXPECT_EQ(crossed, sides);
+  EXPECT_EQ(crossed_by(validate(d), arc), sides);
 }
 
 // --- face rules -----------------------------------------------------------------------------
