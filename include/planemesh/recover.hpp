@@ -28,8 +28,11 @@ enum class RecoveryMethod {
 
 struct RecoveryOptions {
   RecoveryMethod method = RecoveryMethod::kSplit;
-  // A missing segment is halved at most this many times; valid domains never come close.
+  // A missing segment is halved at most this many times, and gets at most max_splits nodes in
+  // all; what is still missing then is swapped in. Where two boundary edges run closer than
+  // their node spacing (a sliver), the halves would have to be as short as the gap is wide.
   int max_split_depth = 40;
+  int max_splits = 256;
 };
 
 // A constrained edge of the mesh: part of domain edge `edge` between curve parameters s_a and

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "domain/hull.hpp"
 
@@ -12,19 +13,29 @@ namespace planemesh::detail {
 
 namespace {
 
-double deviation(const Piece& piece) {
+// The largest distance of a control point from the chord, over the chord's length. The
+// differences are scaled by a power of two (exact) so that their squares neither underflow nor
+// overflow: a chord 1e-303 long is as flat as one of length 1.
+double relative_deviation(const Piece& piece) {
   const Point a = piece.first;
-  const Point b = piece.last;
-  const double dx = b.x - a.x;
-  const double dy = b.y - a.y;
+  double largest = 0.0;
+  for (const Point p : piece.points) largest = std::fmax(largest, std::fmax(std::fabs(p.x - a.x), std::fabs(p.y - a.y)));
+  if (!(largest > 0.0)) return 0.0;
+  const int exponent = std::ilogb(largest);
+  const auto scaled = [&](double d) { return std::scalbn(d, -exponent); };
+  const double dx = scaled(piece.last.x - a.x);
+  const double dy = scaled(piece.last.y - a.y);
   const double squared = dx * dx + dy * dy;
   double result = 0.0;
   for (const Point p : piece.points) {
-    double t = squared > 0.0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / squared : 0.0;
+    const double px = scaled(p.x - a.x);
+    const double py = scaled(p.y - a.y);
+    double t = squared > 0.0 ? (px * dx + py * dy) / squared : 0.0;
     t = std::fmax(0.0, std::fmin(1.0, t));
-    result = std::fmax(result, std::hypot(p.x - (a.x + t * dx), p.y - (a.y + t * dy)));
+    result = std::fmax(result, std::hypot(px - t * dx, py - t * dy));
   }
-  return result;
+  const double chord = std::sqrt(squared);
+  return chord > 0.0 ? result / chord : std::numeric_limits<double>::infinity();
 }
 
 }  // namespace
@@ -52,10 +63,15 @@ std::array<Piece, 2> split_piece(const Curve& curve, const Piece& piece) {
 EdgeGeometry make_edge_geometry(const Curve& curve, EdgeId edge) {
   EdgeGeometry geometry{curve, {}, {curve.start(), curve.start()}};
   const std::vector<double>& breaks = curve.breakpoints();
+  // A piece a few thousand ulps across counts as flat whatever its control points say: their
+  // rounding is then the deviation, and halving it again resolves nothing, where splitting on
+  // to the parameter's resolution could take 2^52 pieces.
   const auto flat = [](const Piece& piece) {
-    const double chord = std::hypot(piece.last.x - piece.first.x, piece.last.y - piece.first.y);
     const double middle = 0.5 * (piece.s0 + piece.s1);
-    return deviation(piece) <= 0.125 * chord || !(piece.s0 < middle && middle < piece.s1);
+    const double magnitude = std::fmax(std::fmax(std::fabs(piece.box.min.x), std::fabs(piece.box.max.x)),
+                                       std::fmax(std::fabs(piece.box.min.y), std::fabs(piece.box.max.y)));
+    return relative_deviation(piece) <= 0.125 || piece.size <= 0x1p-40 * magnitude ||
+           !(piece.s0 < middle && middle < piece.s1);
   };
   // Most intervals are flat at once (every segment is): the stack is only for those that are not.
   std::vector<Piece> stack;

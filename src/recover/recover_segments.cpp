@@ -7,7 +7,9 @@
 // Delaunay insertion. Each half goes back on the work stack. The midpoint is rounded to doubles:
 // where another boundary edge runs within an ulp or two of the curve, it can land on a node or
 // on a constrained edge, and its halves would run along or across that edge. Such a segment is
-// recovered by swaps instead, which keeps its chord and so needs no new point.
+// recovered by swaps instead, which keeps its chord and so needs no new point; so is one whose
+// splits reach the depth or count bound (two edges running closer than their nodes' spacing,
+// whose halves would have to shrink to the gap: a sliver 1e-300 wide).
 //
 // Swap (Fig. 16): the edges crossing the segment are collected by walking from its first vertex
 // and queued; the first queued edge is flipped when its quadrilateral is strictly convex (else it
@@ -195,12 +197,15 @@ RecoveryStats recover_segments(Triangulation& mesh, std::vector<ConstraintSegmen
   };
   std::vector<Work> stack;
   for (auto it = segments.rbegin(); it != segments.rend(); ++it) stack.push_back({*it, 0});
+  // The halves of a segment are all taken off the stack before the next segment.
+  int splits_of_segment = 0;
   while (!stack.empty()) {
     if (monitor && monitor->due())
       monitor->checkpoint(recovery_progress(mesh, recovered.size(), segments.size()));
     const Work work = stack.back();
     stack.pop_back();
     const ConstraintSegment& s = work.segment;
+    if (work.depth == 0) splits_of_segment = 0;
     HalfEdge h = find_half_edge(mesh, s.a, s.b);
     if (h == kInvalid) {
       if (work.depth == 0) ++stats.missing;
@@ -208,20 +213,17 @@ RecoveryStats recover_segments(Triangulation& mesh, std::vector<ConstraintSegmen
         recover_by_swaps(mesh, s, stats, touched, recovered.size(), monitor);
         h = find_half_edge(mesh, s.a, s.b);
       } else {
-        if (work.depth >= options.max_split_depth) {
-          throw Error(ErrorCode::kLimitReached, describe_segment(mesh, s) +
-                                                    " is still missing after " +
-                                                    std::to_string(work.depth) + " splits");
-        }
         const double s_mid = 0.5 * (s.s_a + s.s_b);
         const Point mid = curve_point(s, s_mid);
         const Location where = locate_from_vertex(mesh, s.a, mid, steps);
-        if (on_vertex_or_constraint(mesh, where)) {
+        if (work.depth >= options.max_split_depth || splits_of_segment >= options.max_splits ||
+            on_vertex_or_constraint(mesh, where)) {
           recover_by_swaps(mesh, s, stats, touched, recovered.size(), monitor);
           h = find_half_edge(mesh, s.a, s.b);
         } else {
           const VertexId m = split_segment(mesh, inserter, s, mid, where);
           ++stats.inserted_nodes;
+          ++splits_of_segment;
           stack.push_back({{m, s.b, s.edge, s_mid, s.s_b}, work.depth + 1});
           stack.push_back({{s.a, m, s.edge, s.s_a, s_mid}, work.depth + 1});
           continue;

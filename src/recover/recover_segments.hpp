@@ -18,9 +18,9 @@ using CurvePointFunction = std::function<Point(const ConstraintSegment&, double 
 // vertex inserted (constrained Delaunay insertion), and both halves recovered in turn: `segments`
 // then lists the halves instead. With kSwap the edges crossing a missing segment are flipped away
 // in the order of Fig. 16; no vertex is added. Throws Error(kInvalidDomain) when a segment runs
-// exactly through a vertex or crosses another segment (which a validated domain never does), and
-// Error(kLimitReached) when splitting would exceed `max_split_depth`. A monitor gets the progress
-// in segments and enforces the time limit.
+// exactly through a vertex or crosses another segment (which a validated domain never does). A
+// segment that splitting has not recovered within `max_split_depth` halvings or `max_splits`
+// nodes is swapped in. A monitor gets the progress in segments and enforces the time limit.
 RecoveryStats recover_segments(Triangulation& mesh, std::vector<ConstraintSegment>& segments,
                                const CurvePointFunction& curve_point,
                                const RecoveryOptions& options, StageMonitor* monitor = nullptr);

@@ -234,6 +234,7 @@ class Refiner {
         const double angle = last ? to + 2.0 * std::numbers::pi - from : to - from;
         if (e != f && angle < small_input_angle_) {
           small_pairs_.insert(edge_key(e, f));
+          apex_pairs_.insert(edge_key(e, f));
           const Point& p = mesh_.point(apex);
           extend_wedge(p, e, f, to);
           extend_wedge(p, f, e, from);
@@ -247,13 +248,7 @@ class Refiner {
   // continues it and stays inside the angle as seen from the apex: the sliver that a convex
   // hull edge makes with a nearly collinear chain of the domain is such a wedge.
   void extend_wedge(const Point& apex, EdgeId side, EdgeId other, double other_direction) {
-    if (incident_edges_.empty()) {
-      incident_edges_.resize(domain_.vertices.size());
-      for (EdgeId e = 0; e < domain_.edges.size(); ++e) {
-        incident_edges_[domain_.edges[e].first].push_back(e);
-        incident_edges_[domain_.edges[e].second].push_back(e);
-      }
-    }
+    build_incident_edges();
     const auto far_end = [this, &apex](EdgeId e) {
       const DomainEdge& edge = domain_.edges[e];
       return domain_.vertices[edge.first].position == apex ? edge.second : edge.first;
@@ -284,6 +279,46 @@ class Refiner {
     const EdgeId e = edge_of_node_[u];
     const EdgeId f = edge_of_node_[w];
     return e != kInvalid && f != kInvalid && small_pairs_.contains(edge_key(e, f));
+  }
+
+  // Whether two corners of t lie on the two edges of a small input angle (a domain vertex lies
+  // on each of its edges). Such a triangle spans the wedge of the angle, where the gap between
+  // the sides can be far narrower than the nodes along them are apart: mending it would take
+  // nodes as close as the gap is wide (a sliver 1e-20 wide, 8 long, took millions). These are
+  // the triangles that the independent checker, like Triangle's users, counts as forced.
+  [[nodiscard]] bool spans_small_input_angle(TriangleId t) const {
+    if (apex_pairs_.empty()) return false;
+    const auto v = mesh_.vertices(t);
+    std::array<std::span<const EdgeId>, 3> edges;
+    for (int i = 0; i < 3; ++i) edges[i] = edges_of_node(v[i]);
+    for (int i = 0; i < 3; ++i) {
+      for (int j = i + 1; j < 3; ++j) {
+        for (const EdgeId e : edges[i]) {
+          for (const EdgeId f : edges[j]) {
+            if (e != f && apex_pairs_.contains(edge_key(e, f))) return true;
+          }
+        }
+      }
+    }
+    return false;
+  }
+
+  // The domain edges node v lies on: a boundary node's one, a domain vertex's incident ones
+  // (listed once a wedge exists).
+  [[nodiscard]] std::span<const EdgeId> edges_of_node(VertexId v) const {
+    if (v < incident_edges_.size() && (mesh_.vertex_flags(v) & kVertexFixed))
+      return incident_edges_[v];
+    if (v < edge_of_node_.size() && edge_of_node_[v] != kInvalid) return {&edge_of_node_[v], 1};
+    return {};
+  }
+
+  void build_incident_edges() {
+    if (!incident_edges_.empty()) return;
+    incident_edges_.resize(domain_.vertices.size());
+    for (EdgeId e = 0; e < domain_.edges.size(); ++e) {
+      incident_edges_[domain_.edges[e].first].push_back(e);
+      incident_edges_[domain_.edges[e].second].push_back(e);
+    }
   }
 
   // Ruppert's test, a node p in the diametral circle of segment a-b, save a node on an edge that
@@ -441,7 +476,7 @@ class Refiner {
       const double angle_key = std::sqrt(ratio2) / min_ratio_;
       if (angle_key < 1.0) {
         const int k = shortest == l0 ? 0 : shortest == l1 ? 1 : 2;
-        if (forced_by_input_angle(t, k))
+        if (forced_by_input_angle(t, k) || spans_small_input_angle(t))
           return {key, key < 1.0 ? Exemption::kNone : Exemption::kSmallAngle};
         return {std::min(key, angle_key), Exemption::kNone, true};
       }
@@ -941,6 +976,7 @@ class Refiner {
   double small_input_angle_ = 0.0;    // radians: wedges below it are left alone
   std::vector<EdgeId> edge_of_node_;  // the domain edge a segment node lies on, or kInvalid
   std::unordered_set<std::uint64_t> small_pairs_;    // edge_key of edge pairs at small angles
+  std::unordered_set<std::uint64_t> apex_pairs_;     // of them, the two edges at the apex
   std::vector<std::vector<EdgeId>> incident_edges_;  // per domain vertex, once a wedge needs it
 
   std::vector<TriangleId> changed_;
