@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -97,6 +98,11 @@ const char* const kMeshHelp =
     "                               stop with an error (exit code 5) when the mesh would get\n"
     "                               node N + 1; default: none (--max-inner-nodes truncates\n"
     "                               instead, with a warning)\n"
+    "  --max-memory MIB             memory the run may take: refuse early when the\n"
+    "                               refinement's estimate exceeds it, stop with an error (exit\n"
+    "                               code 5) when the nodes made would need more by the end of\n"
+    "                               the run or the process holds more; default: the machine's\n"
+    "                               physical memory\n"
     "  --dump-stages DIR            one SVG per stage into DIR (created if missing):\n"
     "                               1-domain.svg, 2-boundary-nodes.svg, 3-delaunay.svg,\n"
     "                               4-boundary-recovered.svg, 5-refined.svg (before the\n"
@@ -109,7 +115,7 @@ const char* const kMeshHelp =
     "On a terminal, refinement and improvement running longer than a second draw a progress\n"
     "bar; otherwise one line per stage. Exit codes: 0 success, 1 input cannot be meshed, 2\n"
     "command-line mistake, 3 output not written, 4 internal error, 5 --time-limit, --max-nodes\n"
-    "or the machine's memory reached.\n";
+    "or --max-memory (the machine's memory) reached.\n";
 
 namespace {
 
@@ -264,8 +270,8 @@ MeshOptions mesh_options(Arguments& args) {
   return options;
 }
 
-// How the run reports and what bounds it: --quiet, --verbose, --time-limit, --max-nodes and
-// --dump-stages.
+// How the run reports and what bounds it: --quiet, --verbose, --time-limit, --max-nodes,
+// --max-memory and --dump-stages.
 struct RunSettings {
   Reporter::Level level = Reporter::Level::kNormal;
   RunLimits limits;
@@ -289,6 +295,12 @@ RunSettings run_settings(Arguments& args, std::chrono::steady_clock::time_point 
   if (auto v = args.value({"--max-nodes"})) {
     settings.limits.max_nodes = parse_unsigned("--max-nodes", *v);
     if (settings.limits.max_nodes < 3) throw UsageError("option --max-nodes needs at least 3");
+  }
+  if (auto v = args.value({"--max-memory"})) {
+    const std::size_t mebibytes = parse_unsigned("--max-memory", *v);
+    if (mebibytes == 0 || mebibytes > (std::numeric_limits<std::size_t>::max() >> 20))
+      throw UsageError("option --max-memory needs a positive number of MiB");
+    settings.limits.max_memory_bytes = mebibytes << 20;
   }
   if (auto v = args.value({"--dump-stages"})) {
     if (v->empty()) throw UsageError("option --dump-stages needs a directory");

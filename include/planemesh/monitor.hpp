@@ -15,6 +15,7 @@
 #include <functional>
 #include <limits>
 #include <optional>
+#include <string>
 #include <string_view>
 
 namespace planemesh {
@@ -37,8 +38,13 @@ struct RunLimits {
   // Nodes of the output mesh. Refinement is refused when its estimate exceeds this, and stopped
   // by an Error(kResourceLimit) when it would add the node past it.
   std::size_t max_nodes = std::numeric_limits<std::size_t>::max();
-  // Refuse a refinement whose estimated memory exceeds the machine's physical memory.
+  // Keep the run within memory: refuse a refinement whose estimated memory exceeds the budget,
+  // and stop a stage (Error(kResourceLimit)) once the nodes it has made would need more by the
+  // end of the run, or the process's resident set has grown past it (a stage checks at its
+  // checkpoints). The budget is
+  // max_memory_bytes, or the machine's physical memory when that is 0.
   bool check_memory = true;
+  std::size_t max_memory_bytes = 0;
 };
 
 // The refinement's expected size, computed before it allocates (see refine.hpp).
@@ -66,7 +72,8 @@ class StageMonitor {
     countdown_ = kInterval;
     return true;
   }
-  // Reports `progress` and throws Error(kResourceLimit) when the time limit has passed.
+  // Reports `progress` and throws Error(kResourceLimit) when the time limit has passed or the
+  // memory budget is exceeded (see RunLimits).
   void checkpoint(const StageProgress& progress) const;
   // Between stages: throws when the time limit has passed before `next_stage` began.
   void check_time_before(std::string_view next_stage) const;
@@ -76,18 +83,26 @@ class StageMonitor {
   // says where the estimate comes from.
   void check_estimate(const SizeEstimate& estimate, std::string_view how) const;
   [[nodiscard]] std::size_t max_nodes() const { return limits_.max_nodes; }
+  // The memory budget in bytes; 0 when memory is not checked.
+  [[nodiscard]] std::size_t memory_budget() const { return memory_budget_; }
 
  private:
   [[nodiscard]] bool past_deadline() const;
   [[nodiscard]] double elapsed() const;
+  void check_memory(const StageProgress& progress) const;
+  [[nodiscard]] std::string memory_budget_text() const;
 
   std::function<void(const StageProgress&)> on_progress_;
   RunLimits limits_;
+  std::size_t memory_budget_ = 0;
   Clock::time_point origin_{};
   std::uint32_t countdown_ = kInterval;
 };
 
 // Physical memory of the machine in bytes; 0 when it cannot be read.
 [[nodiscard]] std::size_t physical_memory_bytes();
+
+// The resident set of the process now, in bytes; 0 when it cannot be read.
+[[nodiscard]] std::size_t resident_bytes();
 
 }  // namespace planemesh

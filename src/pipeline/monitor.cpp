@@ -33,7 +33,33 @@ StageMonitor::StageMonitor(std::function<void(const StageProgress&)> on_progress
                            const RunLimits& limits, Clock::time_point origin)
     : on_progress_(std::move(on_progress)),
       limits_(limits),
-      origin_(limits.time_origin.value_or(origin)) {}
+      origin_(limits.time_origin.value_or(origin)) {
+  if (limits_.check_memory)
+    memory_budget_ = limits_.max_memory_bytes > 0 ? limits_.max_memory_bytes : physical_memory_bytes();
+}
+
+std::string StageMonitor::memory_budget_text() const {
+  return std::to_string(memory_budget_ >> 20) + " MiB " +
+         (limits_.max_memory_bytes > 0 ? "memory limit" : "of physical memory");
+}
+
+// Two measures, because either can run ahead: the nodes made so far times the peak a node costs
+// by the end of the run (the output mesh and the renumbering come later), and what the process
+// already holds.
+void StageMonitor::check_memory(const StageProgress& progress) const {
+  if (memory_budget_ == 0) return;
+  const std::size_t projected = progress.nodes * SizeEstimate::kBytesPerNode;
+  const std::size_t resident = resident_bytes();
+  if (projected <= memory_budget_ && resident <= memory_budget_) return;
+  const std::string measure =
+      projected > memory_budget_
+          ? "its " + std::to_string(progress.nodes) + " nodes would need about " +
+                std::to_string(projected >> 20) + " MiB by the end of the run"
+          : "the process holds " + std::to_string(resident >> 20) + " MiB";
+  throw Error(ErrorCode::kResourceLimit, std::string(progress.stage) + " stopped: " + measure +
+                                             ", more than the " + memory_budget_text() + " (" +
+                                             what_was_done(progress) + ")");
+}
 
 double StageMonitor::elapsed() const {
   return std::chrono::duration<double>(Clock::now() - origin_).count();
@@ -45,6 +71,7 @@ bool StageMonitor::past_deadline() const {
 
 void StageMonitor::checkpoint(const StageProgress& progress) const {
   if (on_progress_) on_progress_(progress);
+  check_memory(progress);
   if (past_deadline()) {
     throw Error(ErrorCode::kResourceLimit,
                 "time limit of " + seconds_text(*limits_.time_limit_seconds) + " s reached in " +
@@ -79,11 +106,9 @@ void StageMonitor::check_estimate(const SizeEstimate& estimate, std::string_view
                                                std::to_string(limits_.max_nodes) +
                                                " nodes: raise the limit or coarsen the sizes");
   }
-  const std::size_t memory = limits_.check_memory ? physical_memory_bytes() : 0;
-  if (memory > 0 && estimate.bytes > memory) {
-    throw Error(ErrorCode::kResourceLimit, expected + ", more than the " +
-                                               std::to_string(memory >> 20) +
-                                               " MiB of physical memory: coarsen the sizes");
+  if (memory_budget_ > 0 && estimate.bytes > memory_budget_) {
+    throw Error(ErrorCode::kResourceLimit,
+                expected + ", more than the " + memory_budget_text() + ": coarsen the sizes");
   }
 }
 
@@ -92,6 +117,18 @@ std::size_t physical_memory_bytes() {
   const long page = sysconf(_SC_PAGE_SIZE);
   if (pages <= 0 || page <= 0) return 0;
   return static_cast<std::size_t>(pages) * static_cast<std::size_t>(page);
+}
+
+std::size_t resident_bytes() {
+  std::FILE* file = std::fopen("/proc/self/statm", "r");
+  if (file == nullptr) return 0;
+  unsigned long size = 0;
+  unsigned long resident = 0;
+  const int read = std::fscanf(file, "%lu %lu", &size, &resident);
+  std::fclose(file);
+  const long page = sysconf(_SC_PAGE_SIZE);
+  if (read != 2 || page <= 0) return 0;
+  return static_cast<std::size_t>(resident) * static_cast<std::size_t>(page);
 }
 
 }  // namespace planemesh

@@ -142,6 +142,8 @@ class Refiner {
     min_ratio_ = 2.0 * std::sin(angle);
     shell_base_ratio2_ = std::pow(2.0 * std::sin(0.5 * angle), 2);
     offcentre_angle_ = options.min_angle_degrees > 0.0 ? options.min_angle_degrees : 30.0;
+    nodes_in_face_.assign(faces.faces.size(), 0);
+    splits_on_edge_.assign(domain.edges.size(), 0);
     curves_.reserve(domain.edges.size());
     for (EdgeId e = 0; e < domain.edges.size(); ++e) curves_.push_back(domain.curve(e));
   }
@@ -583,7 +585,7 @@ class Refiner {
                                               " iterations at " + std::to_string(added()) +
                                               " new nodes");
       }
-      if (monitor_ && monitor_->due()) monitor_->checkpoint(progress());
+      if (monitor_ && monitor_->due()) checkpoint();
     }
   }
 
@@ -599,11 +601,70 @@ class Refiner {
   // --max-nodes caps the mesh: a node past it is an error, not a truncated mesh (that is
   // max_inner_nodes, the paper's limit, which the caller asks for by name).
   void make_room_for_a_node() const {
-    if (nodes() >= max_nodes_) monitor_->check_nodes(nodes() + 1, "refinement");
+    if (nodes() >= max_nodes_) with_context([&] { monitor_->check_nodes(nodes() + 1, "refinement"); });
+  }
+
+  void checkpoint() const {
+    with_context([&] { monitor_->checkpoint(progress()); });
+  }
+
+  // A limit reached during refinement says where the nodes went: the sub-domain that took the
+  // most of them and the boundary edges split most, which is where the sizes or a feature
+  // (a thin gap, a small angle) asked for them.
+  template <typename Check>
+  void with_context(const Check& check) const {
+    try {
+      check();
+    } catch (const Error& error) {
+      if (error.code() != ErrorCode::kResourceLimit) throw;
+      throw Error(error.code(), std::string(error.what()) + "; " + where_the_nodes_went());
+    }
+  }
+
+  [[nodiscard]] std::string where_the_nodes_went() const {
+    const auto busiest = std::max_element(nodes_in_face_.begin(), nodes_in_face_.end());
+    std::string text;
+    if (busiest != nodes_in_face_.end() && *busiest > 0) {
+      const auto face = static_cast<std::size_t>(busiest - nodes_in_face_.begin());
+      text = std::to_string(*busiest) + " of the " + std::to_string(stats_.inserted_nodes) +
+             " inner nodes went into face " + std::to_string(face);
+      if (const auto region = faces_.faces[face].region) {
+        text += " (region " + std::to_string(*region);
+        const std::string& name = domain_.regions[*region].name;
+        if (!name.empty()) text += " '" + name + "'";
+        text += ")";
+      }
+    }
+    std::vector<EdgeId> split_edges;
+    for (EdgeId e = 0; e < splits_on_edge_.size(); ++e) {
+      if (splits_on_edge_[e] > 0) split_edges.push_back(e);
+    }
+    const std::size_t shown = std::min<std::size_t>(3, split_edges.size());
+    std::partial_sort(split_edges.begin(), split_edges.begin() + static_cast<std::ptrdiff_t>(shown),
+                      split_edges.end(), [&](EdgeId a, EdgeId b) {
+                        return splits_on_edge_[a] != splits_on_edge_[b]
+                                   ? splits_on_edge_[a] > splits_on_edge_[b]
+                                   : a < b;
+                      });
+    if (shown > 0) {
+      text += text.empty() ? "" : ", and ";
+      text += "the boundary edges split most are ";
+      for (std::size_t i = 0; i < shown; ++i) {
+        const EdgeId e = split_edges[i];
+        if (i > 0) text += ", ";
+        text += "edge " + std::to_string(e);
+        if (const std::size_t line = domain_.source.edge_line(e); line > 0)
+          text += " (" + domain_.source.file + ":" + std::to_string(line) + ")";
+        text += " with " + std::to_string(splits_on_edge_[e]) + " splits";
+      }
+      if (!small_pairs_.empty()) text += "; the domain has input angles below the bound";
+    }
+    return text.empty() ? "no node was added yet" : text;
   }
 
   void refine_triangle(TriangleId t) {
     const auto v = mesh_.vertices(t);
+    const auto face = static_cast<std::size_t>(mesh_.region(t));  // t may not outlive the insertion
     const PlacedNode node = place_node(placement_, corners(t),
                                        {mesh_.weight(v[0]), mesh_.weight(v[1]), mesh_.weight(v[2])},
                                        offcentre_angle_, options_.centroid_factor);
@@ -655,6 +716,7 @@ class Refiner {
       (void)inserter_.insert(added_vertex, walk.location);
     }
     ++stats_.inserted_nodes;
+    ++nodes_in_face_[face];
     after_insertion(inserter_.changed_triangles(), inserter_.removed_triangles());
   }
 
@@ -711,7 +773,7 @@ class Refiner {
       }
       make_room_for_a_node();
       split_segment(it->second);
-      if (monitor_ && monitor_->due()) monitor_->checkpoint(progress());
+      if (monitor_ && monitor_->due()) checkpoint();
     }
   }
 
@@ -806,6 +868,7 @@ class Refiner {
     if (m >= shells_.size()) shells_.resize(m + m / 2 + 64);
     shells_[m] = split.shell;
     ++stats_.segment_splits;
+    ++splits_on_edge_[s.edge];
 
     // The halves, each split again on its curve while it is not an edge.
     struct Piece {
@@ -986,6 +1049,8 @@ class Refiner {
   std::uint32_t stamp_ = 0;
   std::uint64_t steps_ = 0;
   RefineStats stats_;
+  std::vector<std::size_t> nodes_in_face_;   // inner nodes inserted, per face
+  std::vector<std::size_t> splits_on_edge_;  // segment splits, per domain edge
 };
 
 }  // namespace

@@ -183,5 +183,42 @@ TEST(CliStages, MaxNodesRefusesTheEstimateAndCapsRefinement) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(CliStages, MaxMemoryRefusesTheEstimateAndStopsARunaway) {
+  const auto dir = testing::scratch_dir("cli-stages-memory");
+  const auto refused = testing::run_command(
+      mesh_command(big_domain(), dir / "m.ele", "--size 0.0162 --max-area 1.14e-5 --max-memory 16"));
+  EXPECT_EQ(refused.status, 5) << refused.err;
+  EXPECT_NE(refused.err.find("error: refinement would make about "), std::string::npos)
+      << refused.err;
+  EXPECT_NE(refused.err.find("more than the 16 MiB memory limit"), std::string::npos)
+      << refused.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "m.ele"));
+
+  // Two holes whose facing sides run 1e-6 apart: the estimate is a few hundred nodes, the gap
+  // asks for a million splits, and the check while refinement runs stops it.
+  const auto gap = dir / "gap.poly";
+  {
+    std::ofstream out(gap);
+    out << "12 2 0 0\n1 0 0\n2 10 0\n3 10 10\n4 0 10\n5 2 2\n6 5 2\n7 5 8\n8 2 8\n"
+           "9 5.000001 2\n10 8 2\n11 8 8\n12 5.000001 8\n12 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n"
+           "5 5 6\n6 6 7\n7 7 8\n8 8 5\n9 9 10\n10 10 11\n11 11 12\n12 12 9\n2\n1 3 5\n2 7 5\n";
+  }
+  const auto stopped =
+      testing::run_command(mesh_command(gap, dir / "m.ele", "--max-memory 16"));
+  EXPECT_EQ(stopped.status, 5) << stopped.err;
+  EXPECT_NE(stopped.err.find("error: refinement stopped: "), std::string::npos) << stopped.err;
+  EXPECT_NE(stopped.err.find("more than the 16 MiB memory limit"), std::string::npos)
+      << stopped.err;
+  EXPECT_NE(stopped.err.find("edge 5 (" + gap.string() + ":20)"), std::string::npos)
+      << stopped.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "m.ele"));
+
+  const auto usage = testing::run_command(
+      mesh_command(big_domain(), dir / "m.ele", "--max-memory 0"));
+  EXPECT_EQ(usage.status, 2) << usage.err;
+  EXPECT_NE(usage.err.find("--max-memory"), std::string::npos) << usage.err;
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace planemesh

@@ -168,6 +168,8 @@ TEST(Limits, MaxNodesCapsRefinementWithAnError) {
   EXPECT_NE(message.find("refinement reached the limit of " + std::to_string(cap) + " nodes"),
             std::string::npos)
       << message;
+  // Where the nodes went: the face that took most of them.
+  EXPECT_NE(message.find(" inner nodes went into face "), std::string::npos) << message;
   EXPECT_LE(most, cap);
 
   // max_inner_nodes is the paper's limit: it truncates with a warning instead.
@@ -175,6 +177,52 @@ TEST(Limits, MaxNodesCapsRefinementWithAnError) {
   options.refine.max_inner_nodes = 10;
   const MeshResult truncated = generate(fig1(), options);
   EXPECT_TRUE(truncated.refinement.node_limit_reached);
+}
+
+// A square with two rectangular holes whose facing sides (edges 6 and 8) run 1e-6 apart: the
+// estimate from the area bounds is a few hundred nodes, but the gap asks for about 0.6 / 1e-6
+// segment splits, so only a check while refinement runs can stop it.
+Domain holes_a_micron_apart() {
+  Domain domain;
+  const auto loop = [&](std::initializer_list<Point> corners) {
+    std::vector<VertexId> ids;
+    for (const Point& p : corners) ids.push_back(domain.add_vertex(p));
+    for (std::size_t i = 0; i < ids.size(); ++i) domain.add_edge(ids[i], ids[(i + 1) % ids.size()]);
+  };
+  loop({{0, 0}, {10, 0}, {10, 10}, {0, 10}});
+  loop({{2, 2}, {2, 8}, {5, 8}, {5, 2}});  // holes run clockwise
+  loop({{5.000001, 2}, {5.000001, 8}, {8, 8}, {8, 2}});
+  for (const Point seed : {Point{3, 5}, Point{7, 5}}) {
+    Region hole;
+    hole.seed = seed;
+    hole.hole = true;
+    domain.regions.push_back(hole);
+  }
+  return domain;
+}
+
+TEST(Limits, MemoryBudgetStopsRefinementWhileItRuns) {
+  MeshOptions options;
+  options.limits.max_memory_bytes = std::size_t{64} << 20;
+  bool refined = false;
+  options.observer.on_stage_end = [&](const StageSnapshot& s) {
+    refined |= s.id == StageId::kRefinement;
+  };
+  std::string message;
+  EXPECT_EQ(code_of(holes_a_micron_apart(), options, message), ErrorCode::kResourceLimit);
+  EXPECT_FALSE(refined);
+  EXPECT_NE(message.find("refinement stopped: "), std::string::npos) << message;
+  EXPECT_NE(message.find("more than the 64 MiB memory limit"), std::string::npos) << message;
+  // The facing sides are the edges it names first.
+  EXPECT_NE(message.find("the boundary edges split most are edge 6 "), std::string::npos)
+      << message;
+  EXPECT_NE(message.find(", edge 8 "), std::string::npos) << message;
+
+  // Without a budget of its own the run is bounded by the machine's memory, which this domain
+  // does not reach: it meshes.
+  options.limits.max_memory_bytes = 0;
+  options.refine.max_inner_nodes = 200'000;
+  EXPECT_NO_THROW((void)generate(holes_a_micron_apart(), options));
 }
 
 TEST(Limits, TimeLimitStopsInsideRefinementNamingWhatWasDone) {
