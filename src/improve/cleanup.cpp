@@ -98,7 +98,6 @@ double star_max_area(const Triangulation& mesh, const Ring& ring) {
 // flat quadrilateral, no diagonal is valid.
 bool remove_node(Context& context, VertexId v, const Ring& ring) {
   Triangulation& mesh = context.mesh;
-  const double guarantee = context.angle_guarantee;
   const auto& w = ring.vertices;
   std::array<Corners, 2> fill{};
   std::size_t fill_size = 1;
@@ -130,7 +129,10 @@ bool remove_node(Context& context, VertexId v, const Ring& ring) {
     created_area =
         std::max(created_area, area_of(mesh.point(t[0]), mesh.point(t[1]), mesh.point(t[2])));
   }
-  if (!keeps_angle_guarantee(guarantee, star_min_angle(mesh, ring), created_angle) ||
+  if (!keeps_angle_guarantee(
+          context, star_min_angle(mesh, ring), created_angle, fill_size,
+          [&](std::size_t j) { return fill[j]; },
+          [&](std::size_t j) { return corners_min_angle(mesh, fill[j]); }) ||
       !keeps_area_bound(context.area_bound_of(ring.triangles[0]), star_max_area(mesh, ring),
                         created_area)) {
     return false;
@@ -191,7 +193,6 @@ class DenseSplitter {
   void move_towards(VertexId v, const Point& toward) {
     const Point p = mesh_.point(v);
     const Point target{p.x + (toward.x - p.x) / 3.0, p.y + (toward.y - p.y) / 3.0};
-    const double guarantee = context_.angle_guarantee;
     double replaced = kAboveEveryAngle;
     double created = kAboveEveryAngle;
     double replaced_area = 0.0;
@@ -205,7 +206,14 @@ class DenseSplitter {
       replaced_area = std::max(replaced_area, area_of(p, q, r));
       created_area = std::max(created_area, area_of(target, q, r));
     }
-    if (!keeps_angle_guarantee(guarantee, replaced, created) ||
+    const auto corners = [&](std::size_t i) {
+      return std::array<VertexId, 3>{v, ring_.vertices[i], ring_.after(i)};
+    };
+    const auto measure = [&](std::size_t i) {
+      return min_angle_measure(target, mesh_.point(ring_.vertices[i]), mesh_.point(ring_.after(i)));
+    };
+    if (!keeps_angle_guarantee(context_, replaced, created, ring_.triangles.size(), corners,
+                               measure) ||
         !keeps_area_bound(context_.area_bound_of(ring_.triangles[0]), replaced_area,
                           created_area)) {
       return;
@@ -322,7 +330,10 @@ class DenseSplitter {
       made = std::min(made, min_angle_of(mesh_, t));
       made_area = std::max(made_area, area_of_triangle(mesh_, t));
     }
-    if (keeps_angle_guarantee(guarantee, replaced, made) &&
+    if (keeps_angle_guarantee(
+            context_, replaced, made, ring_.triangles.size(),
+            [&](std::size_t i) { return mesh_.vertices(ring_.triangles[i]); },
+            [&](std::size_t i) { return min_angle_of(mesh_, ring_.triangles[i]); }) &&
         keeps_area_bound(bound, replaced_area, made_area)) {
       return true;
     }

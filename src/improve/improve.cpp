@@ -116,10 +116,14 @@ bool flip_keeps_bounds(const Context& context, HalfEdge h) {
   const Point& c = mesh.point(mesh.destination(h));
   const Point& d = mesh.point(mesh.apex(g));
   const double replaced_angle = std::min(min_angle_measure(b, c, a), min_angle_measure(c, b, d));
-  const double created_angle = std::min(min_angle_measure(a, b, d), min_angle_measure(d, c, a));
+  const std::array<double, 2> created{min_angle_measure(a, b, d), min_angle_measure(d, c, a)};
   const double replaced_area = std::max(area_of(b, c, a), area_of(c, b, d));
   const double created_area = std::max(area_of(a, b, d), area_of(d, c, a));
-  return keeps_angle_guarantee(guarantee, replaced_angle, created_angle) &&
+  const std::array<std::array<VertexId, 3>, 2> corners{
+      {{mesh.apex(h), mesh.origin(h), mesh.apex(g)}, {mesh.apex(g), mesh.destination(h), mesh.apex(h)}}};
+  return keeps_angle_guarantee(
+             context, replaced_angle, std::min(created[0], created[1]), 2,
+             [&](std::size_t i) { return corners[i]; }, [&](std::size_t i) { return created[i]; }) &&
          keeps_area_bound(bound, replaced_area, created_area);
 }
 
@@ -417,6 +421,7 @@ ImproveStats improve_mesh(BoundaryTriangulation& boundary, const Domain& domain,
   try {
     mark_boundary_and_count_degrees(context);
     index_segments(context);
+    context.forced = improve::find_forced_angles(context.mesh, context.segments, context.angle_guarantee);
 
     stats.initial = measure(context);
     const int limit = options.until_stable ? options.max_passes_until_stable : options.passes;

@@ -9,6 +9,8 @@
 #include <numbers>
 #include <optional>
 #include <span>
+#include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "planemesh/improve.hpp"
@@ -77,6 +79,30 @@ struct StarIndex {
   }
 };
 
+// The small input angles inside the mesh, below the angle guarantee, and what lies on their
+// edges. A triangle there may stay or be made below the guarantee only when such an angle
+// forces it: when it touches the angle's apex or has corners on both of its edges (how the
+// independent checker, like Triangle's users, reads "forced"). Any other triangle that a move,
+// a swap or a clean-up makes must meet the guarantee, so that improvement cannot trade a forced
+// triangle for an unforced one of the same angle.
+struct ForcedAngles {
+  std::unordered_set<std::uint64_t> pairs;   // edge pairs of the angles (both orders in one key)
+  std::vector<std::uint8_t> apex;            // per vertex: the apex of such an angle
+  std::vector<EdgeId> edge_of_node;          // per boundary node that is no domain vertex
+  std::unordered_map<VertexId, std::vector<EdgeId>> edges_of_vertex;  // per domain vertex
+
+  [[nodiscard]] bool empty() const { return pairs.empty(); }
+  // Whether a small input angle forces the triangle with these corners.
+  [[nodiscard]] bool forces(const std::array<VertexId, 3>& corners) const;
+};
+
+// The small angles of `mesh` (after the obsolete triangles are gone, so that a sector between
+// two constrained edges holds triangles exactly when it lies inside the domain) whose measure
+// is below `guarantee` (a min_angle_measure).
+[[nodiscard]] ForcedAngles find_forced_angles(const Triangulation& mesh,
+                                              std::span<const ConstraintSegment> segments,
+                                              double guarantee);
+
 struct Context {
   Context(Triangulation& m, std::vector<ConstraintSegment>& s, const Domain& d,
           const ImproveOptions& o)
@@ -115,6 +141,7 @@ struct Context {
   std::vector<std::uint32_t> segment_from;
   std::vector<std::uint32_t> segment_to;
   std::vector<std::optional<Curve>> curves;
+  ForcedAngles forced;
   Ring ring;  // scratch
   // Built by a smoothing sweep and kept for the later ones: every change of the connectivity
   // (flip_counted, the clean-up's removals and insertions) lists the vertices whose triangles
@@ -194,6 +221,23 @@ void prefetch_corners(const Triangulation& mesh, TriangleId t, Address address) 
 // a measure; 0 when there is none).
 [[nodiscard]] inline bool keeps_angle_guarantee(double guarantee, double replaced, double created) {
   return guarantee <= 0.0 || created >= std::min(guarantee, replaced);
+}
+
+// Whether triangles whose smallest angle measures `created` may replace triangles whose
+// smallest angle measures `replaced`, where `corners(i)` gives the corners of created triangle i
+// of `count` and `measure(i)` its smallest angle: keeps_angle_guarantee, and every created
+// triangle below the guarantee forced by a small input angle.
+template <typename Corners, typename Measure>
+[[nodiscard]] bool keeps_angle_guarantee(const Context& context, double replaced, double created,
+                                         std::size_t count, const Corners& corners,
+                                         const Measure& measure) {
+  const double guarantee = context.angle_guarantee;
+  if (!keeps_angle_guarantee(guarantee, replaced, created)) return false;
+  if (created >= guarantee) return true;
+  for (std::size_t i = 0; i < count; ++i) {
+    if (measure(i) < guarantee && !context.forced.forces(corners(i))) return false;
+  }
+  return true;
 }
 
 [[nodiscard]] inline double min_angle_of(const Triangulation& mesh, TriangleId t) {

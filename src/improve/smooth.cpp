@@ -18,43 +18,29 @@ constexpr int kStepHalvings = 5;
 
 using Pairs = std::span<const StarIndex::Pair>;
 
-// The triangles (p, q, r) of a node placed at p, for the pairs (q, r) of its star, measured as
-// much as the acceptance rule needs.
+// The triangles (p, q, r) of a node placed at p, for the pairs (q, r) of its star: whether they
+// are valid and their alphas.
 struct Star {
   bool valid = false;  // every triangle strictly counter-clockwise
   double min_alpha = 0.0;
   double second_alpha = 0.0;  // the second smallest alpha (the smallest when there is one)
   std::size_t worst = 0;      // the pair of min_alpha
-  double min_angle = 0.0;     // a min_angle_measure
-  double max_area = 0.0;
 };
 
-struct Measures {
-  bool alpha = false;
-  bool bounds = false;  // min_angle and max_area
-};
-
-Star evaluate(const Triangulation& mesh, Pairs pairs, const Point& p, Measures measures) {
+Star evaluate(const Triangulation& mesh, Pairs pairs, const Point& p) {
   Star star;
   star.min_alpha = star.second_alpha = std::numeric_limits<double>::infinity();
-  star.min_angle = kAboveEveryAngle;
   for (std::size_t i = 0; i < pairs.size(); ++i) {
     const Point& q = mesh.point(pairs[i][0]);
     const Point& r = mesh.point(pairs[i][1]);
     if (orient2d(p, q, r) != Sign::kPositive) return star;
-    if (measures.alpha) {
-      const double alpha = alpha_of_ccw(p, q, r);
-      if (alpha < star.min_alpha) {
-        star.second_alpha = star.min_alpha;
-        star.min_alpha = alpha;
-        star.worst = i;
-      } else if (alpha < star.second_alpha) {
-        star.second_alpha = alpha;
-      }
-    }
-    if (measures.bounds) {
-      star.min_angle = std::min(star.min_angle, min_angle_measure(p, q, r));
-      star.max_area = std::max(star.max_area, area_of(p, q, r));
+    const double alpha = alpha_of_ccw(p, q, r);
+    if (alpha < star.min_alpha) {
+      star.second_alpha = star.min_alpha;
+      star.min_alpha = alpha;
+      star.worst = i;
+    } else if (alpha < star.second_alpha) {
+      star.second_alpha = alpha;
     }
   }
   if (pairs.size() == 1) star.second_alpha = star.min_alpha;
@@ -112,11 +98,11 @@ class Smoother {
     // succeeds where the full one does not.
     Point best = p;
     if (method_ == SmoothingMethod::kSmart) {
-      const Star current = evaluate(mesh_, pairs_, p, {true, bounded_});
+      const Star current = evaluate(mesh_, pairs_, p);
       for (const double fraction : {1.0, 0.5}) {
         const Point candidate = towards(p, mean, fraction);
         if (candidate == p) break;
-        if (accepts_smart(current, evaluate(mesh_, pairs_, candidate, {true, bounded_}))) {
+        if (accepts_smart(p, current, candidate, evaluate(mesh_, pairs_, candidate))) {
           best = candidate;
           break;
         }
@@ -135,7 +121,7 @@ class Smoother {
       }
       if (best == p && cut > 0.0) below_cut = fit(p, cut).below_cut;
       if (below_cut) {
-        Star star = evaluate(mesh_, pairs_, best, {true, bounded_});
+        Star star = evaluate(mesh_, pairs_, best);
         ascend(best, star);
       }
     }
@@ -176,10 +162,11 @@ class Smoother {
     const Point p = mesh_.point(v);
     if (candidate == p) return false;
     bool below_cut = false;
-    const bool accepted = method_ == SmoothingMethod::kSmart
-                              ? accepts_smart(evaluate(mesh_, pairs_, p, {true, bounded_}),
-                                              evaluate(mesh_, pairs_, candidate, {true, bounded_}))
-                              : accepts_laplacian(p, candidate, 0.0, below_cut);
+    const bool accepted =
+        method_ == SmoothingMethod::kSmart
+            ? accepts_smart(p, evaluate(mesh_, pairs_, p), candidate,
+                            evaluate(mesh_, pairs_, candidate))
+            : accepts_laplacian(p, candidate, 0.0, below_cut);
     if (!accepted) return false;
     mesh_.set_point(v, candidate);
     before.s_b = s;
@@ -188,9 +175,22 @@ class Smoother {
   }
 
  private:
-  [[nodiscard]] bool keeps_bounds(const Star& before, const Star& after) const {
-    return keeps_angle_guarantee(guarantee_, before.min_angle, after.min_angle) &&
-           keeps_area_bound(bound_, before.max_area, after.max_area);
+  // Moving the node from p to `to` keeps every triangle of its star within the bounds or no
+  // worse than it was. The triangles keep their corners, so the test is one triangle at a time:
+  // a triangle that a small input angle keeps below the angle bound may improve, and none that
+  // meets the bound may sink below it (with the star's worst triangle as the yardstick, a good
+  // triangle could sink to the angle of a forced one beside it).
+  [[nodiscard]] bool keeps_bounds(const Point& p, const Point& to) const {
+    if (!bounded_) return true;
+    for (const StarIndex::Pair& pair : pairs_) {
+      const Point& q = mesh_.point(pair[0]);
+      const Point& r = mesh_.point(pair[1]);
+      if (!keeps_angle_guarantee(guarantee_, min_angle_measure(p, q, r),
+                                 min_angle_measure(to, q, r)) ||
+          !keeps_area_bound(bound_, area_of(p, q, r), area_of(to, q, r)))
+        return false;
+    }
+    return true;
   }
 
   struct Fit {
@@ -236,9 +236,7 @@ class Smoother {
     const Fit moved = fit(candidate, cut);
     if (!moved.valid) return false;
     below_cut = moved.below_cut;
-    if (moved.within) return true;
-    return keeps_bounds(evaluate(mesh_, pairs_, p, {false, true}),
-                        evaluate(mesh_, pairs_, candidate, {false, true}));
+    return moved.within || keeps_bounds(p, candidate);
   }
 
   [[nodiscard]] static Point towards(const Point& p, const Point& target, double fraction) {
@@ -246,8 +244,9 @@ class Smoother {
   }
 
   // The smart rule: besides, the worst alpha of the star does not drop.
-  [[nodiscard]] bool accepts_smart(const Star& current, const Star& moved) const {
-    return moved.valid && keeps_bounds(current, moved) && moved.min_alpha >= current.min_alpha;
+  [[nodiscard]] bool accepts_smart(const Point& p, const Star& current, const Point& candidate,
+                                   const Star& moved) const {
+    return moved.valid && moved.min_alpha >= current.min_alpha && keeps_bounds(p, candidate);
   }
 
   // Raises the worst triangle of the star along its own gradient. The first trial step would
@@ -267,8 +266,8 @@ class Smoother {
       for (int h = 0; h < kStepHalvings && !improved; ++h, length *= 0.5) {
         const Point candidate{p.x + length * gradient.x, p.y + length * gradient.y};
         if (candidate == p) return;
-        const Star trial = evaluate(mesh_, pairs_, candidate, {true, bounded_});
-        if (trial.valid && trial.min_alpha > star.min_alpha && keeps_bounds(star, trial)) {
+        const Star trial = evaluate(mesh_, pairs_, candidate);
+        if (trial.valid && trial.min_alpha > star.min_alpha && keeps_bounds(p, candidate)) {
           p = candidate;
           star = trial;
           improved = true;

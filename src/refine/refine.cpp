@@ -16,6 +16,7 @@
 #include <sstream>
 #include <unordered_map>
 #include <unordered_set>
+#include <tuple>
 
 #include "delaunay/locate.hpp"
 #include "delaunay/point_inserter.hpp"
@@ -209,37 +210,51 @@ class Refiner {
   }
 
   // Pairs of domain edges that meet at a vertex at an angle below the bound, measured between
-  // their first segments. Nodes on one of them do not encroach segments
-  // of the other: in a thin wedge each side's nodes lie in the other side's diametral circles until
-  // the segments are as short as the wedge is wide, a cascade of splits without end at a tiny
-  // angle; the triangles across such a wedge cannot be mended and are left alone.
+  // their first segments, where the angle lies inside a filled face (the small angle between two
+  // spikes of a star lies outside it, and its vertex is an ordinary reflex corner). Nodes on one
+  // of them do not encroach segments of the other: in a thin wedge each side's nodes lie in the
+  // other side's diametral circles until the segments are as short as the wedge is wide, a
+  // cascade of splits without end at a tiny angle; the triangles across such a wedge cannot be
+  // mended and are left alone.
   void find_small_input_angles() {
     if (small_input_angle_ <= 0.0) return;
     // By vertex: a wedge stops where another one already holds its pair, so the order of the
     // apices decides how far each goes, and must not depend on hashing.
-    std::map<VertexId, std::vector<std::pair<double, EdgeId>>> around;
+    struct Ray {
+      double direction;
+      EdgeId edge;
+      bool forward;  // the ray runs along its edge's direction, which has its left face on the left
+      bool operator<(const Ray& other) const {
+        return std::tie(direction, edge, forward) < std::tie(other.direction, other.edge, other.forward);
+      }
+    };
+    std::map<VertexId, std::vector<Ray>> around;
     for (const ConstraintSegment& s : boundary_.segments) {
       for (const auto& [apex, other] : {std::pair{s.a, s.b}, {s.b, s.a}}) {
         if (!(mesh_.vertex_flags(apex) & kVertexFixed)) continue;
         const Point& p = mesh_.point(apex);
         const Point& q = mesh_.point(other);
-        around[apex].emplace_back(std::atan2(q.y - p.y, q.x - p.x), s.edge);
+        around[apex].push_back({std::atan2(q.y - p.y, q.x - p.x), s.edge, apex == s.a});
       }
     }
-    for (auto& [apex, directions] : around) {
-      if (directions.size() < 2) continue;
-      std::sort(directions.begin(), directions.end());
-      for (std::size_t i = 0; i < directions.size(); ++i) {
-        const auto& [from, e] = directions[i];
-        const bool last = i + 1 == directions.size();
-        const auto& [to, f] = directions[last ? 0 : i + 1];
-        const double angle = last ? to + 2.0 * std::numbers::pi - from : to - from;
-        if (e != f && angle < small_input_angle_) {
-          small_pairs_.insert(edge_key(e, f));
-          apex_pairs_.insert(edge_key(e, f));
+    for (auto& [apex, rays] : around) {
+      if (rays.size() < 2) continue;
+      std::sort(rays.begin(), rays.end());
+      for (std::size_t i = 0; i < rays.size(); ++i) {
+        const Ray& from = rays[i];
+        const bool last = i + 1 == rays.size();
+        const Ray& to = rays[last ? 0 : i + 1];
+        const double angle =
+            last ? to.direction + 2.0 * std::numbers::pi - from.direction : to.direction - from.direction;
+        // The sector turns counter-clockwise from `from`, so it lies on that ray's left.
+        const bool inside =
+            faces_.filled(from.edge, from.forward ? Side::kLeft : Side::kRight);
+        if (from.edge != to.edge && angle < small_input_angle_ && inside) {
+          small_pairs_.insert(edge_key(from.edge, to.edge));
+          apex_pairs_.insert(edge_key(from.edge, to.edge));
           const Point& p = mesh_.point(apex);
-          extend_wedge(p, e, f, to);
-          extend_wedge(p, f, e, from);
+          extend_wedge(p, from.edge, to.edge, to.direction);
+          extend_wedge(p, to.edge, from.edge, from.direction);
         }
       }
     }
