@@ -67,7 +67,13 @@ struct RefineOptions {
   // Both modes.
   std::optional<Placement> placement;  // default: circumcentre (criterion), offcentre (guaranteed)
   double centroid_factor = 1.0;        // alpha_w of formula (5), in [1, 1.3] recommended
-  std::size_t max_inner_nodes = 20'000'000;
+  // The paper's limit on new nodes: refinement stops there and leaves a mesh that may miss the
+  // criterion (RefineStats::node_limit_reached). Unset, kDefaultMaxInnerNodes bounds it all the
+  // same, but a refinement whose estimate (refine() with a monitor) lies beyond it is refused
+  // before it starts, rather than cut short after a long run: a gap 1e-12 wide cannot be meshed
+  // at the angle bound in any number of nodes a machine holds.
+  std::optional<std::size_t> max_inner_nodes;
+  static constexpr std::size_t kDefaultMaxInnerNodes = 20'000'000;
   Retriangulation retriangulation = Retriangulation::kEmptyCircumcircle;
 };
 

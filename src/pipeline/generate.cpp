@@ -142,7 +142,7 @@ void report_refinement(const RefineStats& stats, const RefineOptions& options,
     diagnostics.push_back({Diagnostic::Level::kWarning, text});
   };
   if (stats.node_limit_reached) {
-    warn("refinement stopped at the limit of " + std::to_string(options.max_inner_nodes) +
+    warn("refinement stopped at the limit of " + std::to_string(options.max_inner_nodes.value_or(RefineOptions::kDefaultMaxInnerNodes)) +
          " inner nodes; " + std::to_string(stats.left_by_limit) +
          " triangles still fail the quality bound");
   }

@@ -98,9 +98,15 @@ void StageMonitor::check_nodes(std::size_t nodes, std::string_view stage) const 
 
 void StageMonitor::check_estimate(const SizeEstimate& estimate, std::string_view how) const {
   if (estimate.nodes == 0) return;
-  const std::string expected = "refinement would make about " + std::to_string(estimate.nodes) +
-                               " nodes (" + std::string(how) + ") and need about " +
-                               std::to_string(estimate.bytes >> 20) + " MiB";
+  // Past 10^12 the count is a figure of speech (a gap 1e-100 wide gives 10^100): say so.
+  const auto count = [](std::size_t n, std::string_view unit) {
+    if (n < 1'000'000'000'000) return std::to_string(n) + " " + std::string(unit);
+    return "more than 10^12 " + std::string(unit);
+  };
+  const std::string expected = "refinement would make " +
+                               (estimate.nodes < 1'000'000'000'000 ? "about " : std::string()) +
+                               count(estimate.nodes, "nodes") + " (" + std::string(how) +
+                               ") and need " + count(estimate.bytes >> 20, "MiB");
   if (estimate.nodes > limits_.max_nodes) {
     throw Error(ErrorCode::kResourceLimit, expected + ", more than the limit of " +
                                                std::to_string(limits_.max_nodes) +
@@ -108,7 +114,8 @@ void StageMonitor::check_estimate(const SizeEstimate& estimate, std::string_view
   }
   if (memory_budget_ > 0 && estimate.bytes > memory_budget_) {
     throw Error(ErrorCode::kResourceLimit,
-                expected + ", more than the " + memory_budget_text() + ": coarsen the sizes");
+                expected + ", more than the " + memory_budget_text() +
+                    ": coarsen the sizes or lower the angle bound");
   }
 }
 

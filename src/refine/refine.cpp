@@ -16,7 +16,6 @@
 #include <sstream>
 #include <unordered_map>
 #include <unordered_set>
-#include <tuple>
 
 #include "delaunay/locate.hpp"
 #include "delaunay/point_inserter.hpp"
@@ -134,7 +133,8 @@ class Refiner {
                                     : options.criterion == QualityCriterion::kWeighted),
         inserter_(mesh_, options.retriangulation),
         monitor_(monitor),
-        max_nodes_(monitor ? monitor->max_nodes() : std::numeric_limits<std::size_t>::max()) {
+        max_nodes_(monitor ? monitor->max_nodes() : std::numeric_limits<std::size_t>::max()),
+        max_inner_nodes_(options.max_inner_nodes.value_or(RefineOptions::kDefaultMaxInnerNodes)) {
     if (guaranteed_ && options.min_angle_degrees == 0.0 && placement_ == Placement::kOffcentre)
       placement_ = Placement::kCircumcentre;
     const double angle = options.min_angle_degrees * std::numbers::pi / 180.0;
@@ -157,9 +157,7 @@ class Refiner {
     build_area_bounds();
     if (monitor_) {
       stats_.estimated_nodes = estimate_nodes();
-      monitor_->check_estimate(
-          {stats_.estimated_nodes, stats_.estimated_nodes * SizeEstimate::kBytesPerNode},
-          "the domain's area over the area bounds");
+      check_estimate();
     }
     for (TriangleId t = 0; t < mesh_.triangle_capacity(); ++t) {
       if (mesh_.is_live(t)) update(t);
@@ -221,50 +219,63 @@ class Refiner {
     // By vertex: a wedge stops where another one already holds its pair, so the order of the
     // apices decides how far each goes, and must not depend on hashing.
     struct Ray {
-      double direction;
+      Point toward;  // the node at the other end of the edge's first segment
       EdgeId edge;
       bool forward;  // the ray runs along its edge's direction, which has its left face on the left
-      bool operator<(const Ray& other) const {
-        return std::tie(direction, edge, forward) < std::tie(other.direction, other.edge, other.forward);
-      }
     };
     std::map<VertexId, std::vector<Ray>> around;
     for (const ConstraintSegment& s : boundary_.segments) {
       for (const auto& [apex, other] : {std::pair{s.a, s.b}, {s.b, s.a}}) {
         if (!(mesh_.vertex_flags(apex) & kVertexFixed)) continue;
-        const Point& p = mesh_.point(apex);
-        const Point& q = mesh_.point(other);
-        around[apex].push_back({std::atan2(q.y - p.y, q.x - p.x), s.edge, apex == s.a});
+        around[apex].push_back({mesh_.point(other), s.edge, apex == s.a});
       }
     }
     for (auto& [apex, rays] : around) {
       if (rays.size() < 2) continue;
-      std::sort(rays.begin(), rays.end());
+      const Point& p = mesh_.point(apex);
+      // Counter-clockwise from the positive x axis, decided exactly: directions a hundred ulps
+      // apart have one double for their atan2.
+      const auto upper = [&](const Point& q) { return q.y > p.y || (q.y == p.y && q.x > p.x); };
+      std::sort(rays.begin(), rays.end(), [&](const Ray& a, const Ray& b) {
+        const bool ua = upper(a.toward);
+        const bool ub = upper(b.toward);
+        if (ua != ub) return ua;
+        const Sign turn = orient2d(p, a.toward, b.toward);
+        if (turn != Sign::kZero) return turn == Sign::kPositive;
+        return a.edge < b.edge;
+      });
       for (std::size_t i = 0; i < rays.size(); ++i) {
         const Ray& from = rays[i];
-        const bool last = i + 1 == rays.size();
-        const Ray& to = rays[last ? 0 : i + 1];
-        const double angle =
-            last ? to.direction + 2.0 * std::numbers::pi - from.direction : to.direction - from.direction;
+        const Ray& to = rays[i + 1 == rays.size() ? 0 : i + 1];
         // The sector turns counter-clockwise from `from`, so it lies on that ray's left.
-        const bool inside =
-            faces_.filled(from.edge, from.forward ? Side::kLeft : Side::kRight);
-        if (from.edge != to.edge && angle < small_input_angle_ && inside) {
+        const bool inside = faces_.filled(from.edge, from.forward ? Side::kLeft : Side::kRight);
+        if (from.edge != to.edge && inside && sector_angle(p, from.toward, to.toward) < small_input_angle_) {
           small_pairs_.insert(edge_key(from.edge, to.edge));
           apex_pairs_.insert(edge_key(from.edge, to.edge));
-          const Point& p = mesh_.point(apex);
-          extend_wedge(p, from.edge, to.edge, to.direction);
-          extend_wedge(p, to.edge, from.edge, from.direction);
+          extend_wedge(p, from.edge, to.edge, to.toward);
+          extend_wedge(p, to.edge, from.edge, from.toward);
         }
       }
     }
   }
 
-  // The wedge of a small angle at `apex` between edges `side` and `other` (whose direction from
-  // the apex is `other_direction`) goes on past the far end of `side` while one straight edge
+  // The angle from ray p-a counter-clockwise to ray p-b, in [0, 2 pi), from the vectors
+  // themselves: a difference of two atan2 loses a tiny angle near pi.
+  [[nodiscard]] static double sector_angle(const Point& p, const Point& a, const Point& b) {
+    const double ax = a.x - p.x, ay = a.y - p.y;
+    const double bx = b.x - p.x, by = b.y - p.y;
+    const Sign turn = orient2d(p, a, b);
+    const double angle = std::atan2(std::abs(ax * by - ay * bx), ax * bx + ay * by);
+    if (turn == Sign::kPositive) return angle;
+    if (turn == Sign::kNegative) return 2.0 * std::numbers::pi - angle;
+    return ax * bx + ay * by > 0.0 ? 0.0 : std::numbers::pi;
+  }
+
+  // The wedge of a small angle at `apex` between edges `side` and `other` (whose first segment
+  // runs from the apex to `other_toward`) goes on past the far end of `side` while one straight edge
   // continues it and stays inside the angle as seen from the apex: the sliver that a convex
   // hull edge makes with a nearly collinear chain of the domain is such a wedge.
-  void extend_wedge(const Point& apex, EdgeId side, EdgeId other, double other_direction) {
+  void extend_wedge(const Point& apex, EdgeId side, EdgeId other, const Point& other_toward) {
     build_incident_edges();
     const auto far_end = [this, &apex](EdgeId e) {
       const DomainEdge& edge = domain_.edges[e];
@@ -280,9 +291,8 @@ class Refiner {
       if (next == other || !curves_[next].is_straight()) return;
       const VertexId beyond = edge.first == end ? edge.second : edge.first;
       const Point& q = domain_.vertices[beyond].position;
-      const double turn = std::remainder(std::atan2(q.y - apex.y, q.x - apex.x) - other_direction,
-                                         2.0 * std::numbers::pi);
-      if (!(std::abs(turn) < small_input_angle_)) return;
+      const double turn = sector_angle(apex, q, other_toward);
+      if (!(std::min(turn, 2.0 * std::numbers::pi - turn) < small_input_angle_)) return;
       if (!small_pairs_.insert(edge_key(next, other)).second) return;
       current = next;
       end = beyond;
@@ -433,23 +443,30 @@ class Refiner {
     return bound;
   }
 
-  // The node count the area bounds will produce: the area of every filled triangle of the
-  // constrained triangulation over its bound, times kTrianglesPerBound (refined triangles fall
-  // below their bound), and half as many nodes as triangles. The size field grades from the
-  // boundary nodes' weights inward, so a triangle between a tiny and a long boundary edge is
-  // cut into kSamples^2 parts, each bounded by the weight interpolated at its centre; with the
-  // bound of the corners' weights alone graded domains (airfoils) came out up to 20 times too
-  // high. Angles alone give no estimate (0).
-  [[nodiscard]] std::size_t estimate_nodes() const {
+  // The node count the area bounds and the angle bound will produce. The area bounds: the area
+  // of every filled triangle of the constrained triangulation over its bound, times
+  // kTrianglesPerBound (refined triangles fall below their bound), and half as many nodes as
+  // triangles. The size field grades from the boundary nodes' weights inward, so a triangle
+  // between a tiny and a long boundary edge is cut into kSamples^2 parts, each bounded by the
+  // weight interpolated at its centre; with the bound of the corners' weights alone graded
+  // domains (airfoils) came out up to 20 times too high. The angle bound: see gap_triangles.
+  // Each triangle counts the larger of the two; 0 when neither gives a figure.
+  [[nodiscard]] std::size_t estimate_nodes() {
     if (!guaranteed_) return 0;
     constexpr double kTrianglesPerBound = 1.6;
     constexpr int kSamples = 8;
     double triangles = 0.0;
+    bool estimated = false;
     for (TriangleId t = 0; t < mesh_.triangle_capacity(); ++t) {
       if (!mesh_.is_live(t) || !filled(t)) continue;
       const double fixed_bound = std::min(options_.max_area.value_or(kInfinity),
                                           region_bound_[static_cast<std::size_t>(mesh_.region(t))]);
-      if (!length_weights_ && !std::isfinite(fixed_bound)) return 0;
+      const double gap = gap_triangles(t);
+      if (!length_weights_ && !std::isfinite(fixed_bound)) {
+        triangles += gap;
+        continue;
+      }
+      estimated = true;
       const auto p = corners(t);
       const double area =
           0.5 * ((p[1].x - p[0].x) * (p[2].y - p[0].y) - (p[1].y - p[0].y) * (p[2].x - p[0].x));
@@ -471,11 +488,103 @@ class Refiner {
           }
         }
       }
-      triangles += std::max(1.0, kTrianglesPerBound * area * parts / (kSamples * kSamples));
+      triangles += std::max(
+          {1.0, kTrianglesPerBound * area * parts / (kSamples * kSamples), gap});
     }
+    if (!estimated && !(narrowest_gap_ < kInfinity)) return 0;
     const double estimate = static_cast<double>(nodes()) + 0.5 * triangles;
     return estimate < 1e18 ? static_cast<std::size_t>(estimate)
                            : std::numeric_limits<std::size_t>::max() / 2;
+  }
+
+  // A gap: corner u of a filled triangle and the constrained edge opposite it lie on domain
+  // edges that neither meet nor form a small input angle, d apart. Every triangle of the final
+  // mesh across that gap has all angles at the bound or above and fits in its width, so its
+  // smallest altitude is at most d and its area at most sqrt(3) d^2 (the flattest triangle the
+  // bound allows, 30-30-120 at 30 degrees); kGapArea d^2 rounds that up. The area of the strip
+  // of width d along the edge (at most the triangle's) over it is a count the angle bound alone
+  // forces, where the area bounds see nothing: a strip 1 long and 1e-12 wide needs about 1e12
+  // triangles, and is refused before refinement starts. It is a low count: that strip meshes
+  // in 4 to 8 times as many.
+  [[nodiscard]] double gap_triangles(TriangleId t) {
+    if (min_ratio_ <= 0.0) return 0.0;
+    constexpr double kGapArea = 2.0;
+    const auto p = corners(t);
+    const double area =
+        0.5 * ((p[1].x - p[0].x) * (p[2].y - p[0].y) - (p[1].y - p[0].y) * (p[2].x - p[0].x));
+    double most = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      if (!mesh_.is_constrained(t, k)) continue;
+      const VertexId a = mesh_.vertex(t, next_index(k));
+      const VertexId b = mesh_.vertex(t, prev_index(k));
+      const auto it = segment_of_.find(edge_key(a, b));
+      if (it == segment_of_.end()) continue;
+      const EdgeId across = boundary_.segments[it->second].edge;
+      const std::span<const EdgeId> sides = domain_edges_of(mesh_.vertex(t, k));
+      if (sides.empty()) continue;
+      bool apart = true;
+      for (const EdgeId side : sides) apart = apart && edges_apart(side, across);
+      if (!apart) continue;
+      const Point& from = p[next_index(k)];
+      const Point& to = p[prev_index(k)];
+      const double d = distance_to_segment(p[k], from, to);
+      if (!(d > 0.0)) continue;
+      // Only the strip of width d along the edge is known to be that narrow.
+      const double strip = std::min(area, d * std::hypot(to.x - from.x, to.y - from.y));
+      most = std::max(most, strip / (kGapArea * d * d));
+      if (d < narrowest_gap_) {
+        narrowest_gap_ = d;
+        gap_edges_ = {sides.front(), across};
+      }
+    }
+    return most;
+  }
+
+  // The domain edges node v lies on (a domain vertex: its incident ones).
+  [[nodiscard]] std::span<const EdgeId> domain_edges_of(VertexId v) {
+    if (v < domain_.vertices.size() && (mesh_.vertex_flags(v) & kVertexFixed)) {
+      build_incident_edges();
+      return incident_edges_[v];
+    }
+    if (v < edge_of_node_.size() && edge_of_node_[v] != kInvalid) return {&edge_of_node_[v], 1};
+    return {};
+  }
+
+  // Whether domain edges e and f share no vertex and form no small input angle.
+  [[nodiscard]] bool edges_apart(EdgeId e, EdgeId f) const {
+    if (e == f || small_pairs_.contains(edge_key(e, f))) return false;
+    const DomainEdge& a = domain_.edges[e];
+    const DomainEdge& b = domain_.edges[f];
+    return a.first != b.first && a.first != b.second && a.second != b.first &&
+           a.second != b.second;
+  }
+
+  // How the estimate came about, for the message that refuses it. The stage may run in a frame
+  // of its own, so the gap's width is given as a share of the domain's extent.
+  [[nodiscard]] std::string estimate_source() const {
+    std::string text = "the domain's area over the area bounds";
+    if (narrowest_gap_ < kInfinity) {
+      Point low = domain_.vertices.front().position;
+      Point high = low;
+      for (const DomainVertex& v : domain_.vertices) {
+        low = {std::min(low.x, v.position.x), std::min(low.y, v.position.y)};
+        high = {std::max(high.x, v.position.x), std::max(high.y, v.position.y)};
+      }
+      std::ostringstream gap;
+      gap.precision(3);
+      gap << narrowest_gap_ / std::max(high.x - low.x, high.y - low.y);
+      text += ", and the gaps the angle bound must fill: the narrowest, " + gap.str() +
+              " of the domain's extent wide, lies between " + describe_edge(gap_edges_[0]) +
+              " and " + describe_edge(gap_edges_[1]);
+    }
+    return text;
+  }
+
+  [[nodiscard]] std::string describe_edge(EdgeId e) const {
+    std::string text = "edge " + std::to_string(e);
+    if (const std::size_t line = domain_.source.edge_line(e); line > 0)
+      text += " (" + domain_.source.file + ":" + std::to_string(line) + ")";
+    return text;
   }
 
   [[nodiscard]] Assessment assess_guaranteed(TriangleId t, const std::array<Point, 3>& p,
@@ -586,7 +695,7 @@ class Refiner {
       if (stats_.node_limit_reached) return;
       const TriangleId t = next_bad();
       if (t == kInvalid) return;
-      if (added() >= options_.max_inner_nodes) {
+      if (added() >= max_inner_nodes_) {
         stats_.node_limit_reached = true;
         return;
       }
@@ -611,6 +720,23 @@ class Refiner {
             .total = stats_.estimated_nodes > start ? stats_.estimated_nodes - start : 0,
             .unit = "nodes",
             .nodes = nodes()};
+  }
+
+  // The estimate against the limits. A refinement that max_inner_nodes cuts short needs no more
+  // than that many nodes; one that the default bound would cut short is refused (refine.hpp).
+  void check_estimate() const {
+    const std::size_t estimate = stats_.estimated_nodes;
+    if (!options_.max_inner_nodes && estimate > nodes() + max_inner_nodes_) {
+      throw Error(ErrorCode::kResourceLimit,
+                  "refinement would make about " + std::to_string(estimate) + " nodes (" +
+                      estimate_source() + "), more than the " + std::to_string(max_inner_nodes_) +
+                      " it adds at most by default: lower the angle bound, coarsen the sizes, "
+                      "or set a limit of inner nodes to accept a mesh cut short");
+    }
+    const std::size_t reachable = std::min(estimate, nodes() + max_inner_nodes_);
+    const std::size_t most = std::numeric_limits<std::size_t>::max() / SizeEstimate::kBytesPerNode;
+    monitor_->check_estimate({reachable, std::min(reachable, most) * SizeEstimate::kBytesPerNode},
+                             estimate_source());
   }
 
   // --max-nodes caps the mesh: a node past it is an error, not a truncated mesh (that is
@@ -667,10 +793,7 @@ class Refiner {
       for (std::size_t i = 0; i < shown; ++i) {
         const EdgeId e = split_edges[i];
         if (i > 0) text += ", ";
-        text += "edge " + std::to_string(e);
-        if (const std::size_t line = domain_.source.edge_line(e); line > 0)
-          text += " (" + domain_.source.file + ":" + std::to_string(line) + ")";
-        text += " with " + std::to_string(splits_on_edge_[e]) + " splits";
+        text += describe_edge(e) + " with " + std::to_string(splits_on_edge_[e]) + " splits";
       }
       if (!small_pairs_.empty()) text += "; the domain has input angles below the bound";
     }
@@ -781,7 +904,7 @@ class Refiner {
       queue_.pop_back();
       const auto it = segment_of_.find(edge_key(a, b));
       if (it == segment_of_.end() || unsplittable_.contains(it->first)) continue;
-      if (added() >= options_.max_inner_nodes) {
+      if (added() >= max_inner_nodes_) {
         stats_.node_limit_reached = true;
         queue_.clear();
         return;
@@ -1031,6 +1154,7 @@ class Refiner {
   PointInserter inserter_;
   StageMonitor* monitor_;
   const std::size_t max_nodes_;
+  const std::size_t max_inner_nodes_;
   std::size_t first_nodes_ = 0;
   std::vector<Curve> curves_;
 
@@ -1064,6 +1188,8 @@ class Refiner {
   std::uint32_t stamp_ = 0;
   std::uint64_t steps_ = 0;
   RefineStats stats_;
+  double narrowest_gap_ = kInfinity;  // of estimate_nodes, in the local frame
+  std::array<EdgeId, 2> gap_edges_{kInvalid, kInvalid};
   std::vector<std::size_t> nodes_in_face_;   // inner nodes inserted, per face
   std::vector<std::size_t> splits_on_edge_;  // segment splits, per domain edge
 };

@@ -168,11 +168,12 @@ TEST(CliStages, MaxNodesRefusesTheEstimateAndCapsRefinement) {
   EXPECT_EQ(stage_vertices(refused.err, "refinement"), 0u) << refused.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "m.ele"));
 
-  // Angles alone refine (no area bound, no estimate): the cap stops the refinement.
+  // Angles alone refine (no area bound): the estimate counts only the narrowest gaps, about 160
+  // nodes of the 276 made, and the cap stops the refinement.
   const auto capped = testing::run_command(mesh_command(
-      example("fig1_complex_domain.json"), dir / "m.ele", "--no-size-field --max-nodes 150"));
+      example("fig1_complex_domain.json"), dir / "m.ele", "--no-size-field --max-nodes 200"));
   EXPECT_EQ(capped.status, 5) << capped.err;
-  EXPECT_NE(capped.err.find("error: refinement reached the limit of 150 nodes"), std::string::npos)
+  EXPECT_NE(capped.err.find("error: refinement reached the limit of 200 nodes"), std::string::npos)
       << capped.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "m.ele"));
 
@@ -194,22 +195,20 @@ TEST(CliStages, MaxMemoryRefusesTheEstimateAndStopsARunaway) {
       << refused.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "m.ele"));
 
-  // Two holes whose facing sides run 1e-6 apart: the estimate is a few hundred nodes, the gap
-  // asks for a million splits, and the check while refinement runs stops it.
-  const auto gap = dir / "gap.poly";
+  // A strip 1 long and 1e-5 wide: the estimate counts about 25,000 nodes, the strip meshes in
+  // about 200,000, and the check while refinement runs stops it.
+  const auto strip = dir / "strip.poly";
   {
-    std::ofstream out(gap);
-    out << "12 2 0 0\n1 0 0\n2 10 0\n3 10 10\n4 0 10\n5 2 2\n6 5 2\n7 5 8\n8 2 8\n"
-           "9 5.000001 2\n10 8 2\n11 8 8\n12 5.000001 8\n12 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n"
-           "5 5 6\n6 6 7\n7 7 8\n8 8 5\n9 9 10\n10 10 11\n11 11 12\n12 12 9\n2\n1 3 5\n2 7 5\n";
+    std::ofstream out(strip);
+    out << "4 2 0 0\n1 0 0\n2 1 0\n3 1 1e-5\n4 0 1e-5\n4 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n0\n";
   }
   const auto stopped =
-      testing::run_command(mesh_command(gap, dir / "m.ele", "--max-memory 16"));
+      testing::run_command(mesh_command(strip, dir / "m.ele", "--max-memory 24"));
   EXPECT_EQ(stopped.status, 5) << stopped.err;
   EXPECT_NE(stopped.err.find("error: refinement stopped: "), std::string::npos) << stopped.err;
-  EXPECT_NE(stopped.err.find("more than the 16 MiB memory limit"), std::string::npos)
+  EXPECT_NE(stopped.err.find("more than the 24 MiB memory limit"), std::string::npos)
       << stopped.err;
-  EXPECT_NE(stopped.err.find("edge 5 (" + gap.string() + ":20)"), std::string::npos)
+  EXPECT_NE(stopped.err.find("edge 0 (" + strip.string() + ":7)"), std::string::npos)
       << stopped.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "m.ele"));
 

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -179,50 +180,68 @@ TEST(Limits, MaxNodesCapsRefinementWithAnError) {
   EXPECT_TRUE(truncated.refinement.node_limit_reached);
 }
 
-// A square with two rectangular holes whose facing sides (edges 6 and 8) run 1e-6 apart: the
-// estimate from the area bounds is a few hundred nodes, but the gap asks for about 0.6 / 1e-6
-// segment splits, so only a check while refinement runs can stop it.
-Domain holes_a_micron_apart() {
+// A strip 1 long and 1e-5 wide: the estimate counts about 25,000 nodes for the gap between
+// its long sides (edges 0 and 2), which mesh in about 200,000, so only the check while
+// refinement runs stops it.
+Domain strip() {
   Domain domain;
-  const auto loop = [&](std::initializer_list<Point> corners) {
-    std::vector<VertexId> ids;
-    for (const Point& p : corners) ids.push_back(domain.add_vertex(p));
-    for (std::size_t i = 0; i < ids.size(); ++i) domain.add_edge(ids[i], ids[(i + 1) % ids.size()]);
-  };
-  loop({{0, 0}, {10, 0}, {10, 10}, {0, 10}});
-  loop({{2, 2}, {2, 8}, {5, 8}, {5, 2}});  // holes run clockwise
-  loop({{5.000001, 2}, {5.000001, 8}, {8, 8}, {8, 2}});
-  for (const Point seed : {Point{3, 5}, Point{7, 5}}) {
-    Region hole;
-    hole.seed = seed;
-    hole.hole = true;
-    domain.regions.push_back(hole);
-  }
+  const auto a = domain.add_vertex({0, 0});
+  const auto b = domain.add_vertex({1, 0});
+  const auto c = domain.add_vertex({1, 1e-5});
+  const auto d = domain.add_vertex({0, 1e-5});
+  domain.add_edge(a, b);
+  domain.add_edge(b, c);
+  domain.add_edge(c, d);
+  domain.add_edge(d, a);
   return domain;
 }
 
 TEST(Limits, MemoryBudgetStopsRefinementWhileItRuns) {
   MeshOptions options;
-  options.limits.max_memory_bytes = std::size_t{64} << 20;
+  options.limits.max_memory_bytes = std::size_t{24} << 20;
   bool refined = false;
+  std::size_t estimate = 0;
+  options.observer.on_progress = [&](const StageProgress& p) {
+    if (p.stage == "refinement") estimate = p.total;
+  };
   options.observer.on_stage_end = [&](const StageSnapshot& s) {
     refined |= s.id == StageId::kRefinement;
   };
   std::string message;
-  EXPECT_EQ(code_of(holes_a_micron_apart(), options, message), ErrorCode::kResourceLimit);
+  EXPECT_EQ(code_of(strip(), options, message), ErrorCode::kResourceLimit);
   EXPECT_FALSE(refined);
+  EXPECT_GT(estimate, 0u);
+  EXPECT_LT(estimate * SizeEstimate::kBytesPerNode, options.limits.max_memory_bytes);
   EXPECT_NE(message.find("refinement stopped: "), std::string::npos) << message;
-  EXPECT_NE(message.find("more than the 64 MiB memory limit"), std::string::npos) << message;
-  // The facing sides are the edges it names first.
-  EXPECT_NE(message.find("the boundary edges split most are edge 6 "), std::string::npos)
+  EXPECT_NE(message.find("more than the 24 MiB memory limit"), std::string::npos) << message;
+  // The long sides are the edges it names first.
+  EXPECT_TRUE(std::regex_search(
+      message, std::regex("split most are edge (0|2) with [0-9]+ splits, edge (0|2) with")))
       << message;
-  EXPECT_NE(message.find(", edge 8 "), std::string::npos) << message;
 
   // Without a budget of its own the run is bounded by the machine's memory, which this domain
   // does not reach: it meshes.
   options.limits.max_memory_bytes = 0;
-  options.refine.max_inner_nodes = 200'000;
-  EXPECT_NO_THROW((void)generate(holes_a_micron_apart(), options));
+  EXPECT_NO_THROW((void)generate(strip(), options));
+}
+
+TEST(Limits, GapBeyondTheDefaultNodeBoundIsRefusedBeforeRefining) {
+  // 1e-12 wide: the angle bound asks for about 10^11 nodes.
+  Domain domain = strip();
+  domain.vertices[2].position.y = domain.vertices[3].position.y = 1e-12;
+  MeshOptions options;
+  std::string message;
+  EXPECT_EQ(code_of(domain, options, message), ErrorCode::kResourceLimit);
+  EXPECT_NE(message.find("refinement would make about "), std::string::npos) << message;
+  EXPECT_NE(message.find("the narrowest, 1e-12 of the domain's extent wide, lies between edge "),
+            std::string::npos)
+      << message;
+  EXPECT_NE(message.find("more than the 20000000 it adds at most by default"), std::string::npos)
+      << message;
+  // Asking for a mesh cut short gets one, with the limit reached.
+  options.refine.max_inner_nodes = 1000;
+  const MeshResult cut = generate(domain, options);
+  EXPECT_TRUE(cut.refinement.node_limit_reached);
 }
 
 TEST(Limits, TimeLimitStopsInsideRefinementNamingWhatWasDone) {
