@@ -237,9 +237,13 @@ std::optional<Contact> find_contact(const Domain& domain, const Item& first, con
   return std::nullopt;
 }
 
+// For the message only: the exact predicates decided that the segments cross. Nearly parallel
+// segments round the denominator to nothing, or to a sign that puts t beyond them; the point is
+// then kept on ab.
 Point crossing_point(Point a, Point b, Point c, Point d) {
   const double denominator = (b.x - a.x) * (d.y - c.y) - (b.y - a.y) * (d.x - c.x);
-  const double t = ((c.x - a.x) * (d.y - c.y) - (c.y - a.y) * (d.x - c.x)) / denominator;
+  double t = ((c.x - a.x) * (d.y - c.y) - (c.y - a.y) * (d.x - c.x)) / denominator;
+  t = std::isfinite(t) ? std::clamp(t, 0.0, 1.0) : 0.5;
   return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
 }
 
