@@ -75,8 +75,9 @@ ForcedAngles find_forced_angles(const Triangulation& mesh,
   // others are left out, which only forbids more).
   Ring ring;
   forced.apex.assign(n, 0);
-  for (const auto& [v, edges] : forced.edges_of_vertex) {
-    if (edges.size() < 2 || mesh.vertex_triangle(v) == kInvalid) continue;
+  for (const auto& entry : forced.edges_of_vertex) {
+    const VertexId v = entry.first;  // a named variable: lambdas cannot capture a binding in clang 14
+    if (entry.second.size() < 2 || mesh.vertex_triangle(v) == kInvalid) continue;
     collect_ring(mesh, v, ring);
     const std::size_t count = ring.triangles.size();
     // The vertex at ring position i (i <= count for an open ring, which has count + 1).
