@@ -5,6 +5,9 @@
 add_executable(make_points make_points.cpp)
 target_link_libraries(make_points PRIVATE planemesh_flags)
 
+add_executable(make_star_polygons make_star_polygons.cpp)
+target_link_libraries(make_star_polygons PRIVATE planemesh_flags)
+
 add_executable(mesh_quality mesh_quality.cpp)
 target_link_libraries(mesh_quality PRIVATE planemesh planemesh_flags)
 
