@@ -14,7 +14,8 @@
 # run can be repeated), BUILD (build folder, default build-bench), OUT (folder for polygons,
 # meshes and reports, default out/bench-small-angles, which git ignores), TIME_LIMIT (seconds
 # per planemesh run, default 60; Triangle gets the same through `timeout`), CHECKER (default
-# ../shared/tools/meshcheck.py beside the checkout).
+# ../shared/tools/meshcheck.py beside the checkout), PLANEMESH_OPTIONS (more options for
+# `planemesh mesh`, e.g. --no-size-field, which refines by angles only, as Triangle's -q does).
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -22,6 +23,7 @@ build=${BUILD:-$root/build-bench}
 out=${OUT:-$root/out/bench-small-angles}
 count=${1:-300}
 time_limit=${TIME_LIMIT:-60}
+read -r -a extra <<<"${PLANEMESH_OPTIONS:-}"
 checker=${CHECKER:-$root/../shared/tools/meshcheck.py}
 seed=${SEED:-$(( $(od -An -N4 -tu4 /dev/urandom | tr -d ' ') % 1000000000 + 1 ))}
 
@@ -40,6 +42,7 @@ triangle=$(command -v triangle || true)
 rm -rf "$out"
 mkdir -p "$out"
 echo "seed $seed: polygons $seed to $((seed + count - 1)) in $out" >&2
+echo "planemesh mesh --min-angle 30 ${extra[*]}" >&2
 "$build/bench/make_star_polygons" --stats "$seed" "$count" "$out" >"$out/polygons.txt"
 
 # One line per polygon and mesher: seed, mesher, exit status, user + system seconds, peak
@@ -73,7 +76,8 @@ while read -r s _; do
   base=$out/star-$s.pm
   status=0
   /usr/bin/time -f '%U %S %M' -o "$base.time" "$planemesh" mesh --quiet "$poly" -o "$base.ele" \
-    -o "$base.node" --min-angle 30 --time-limit "$time_limit" 2>"$base.err" || status=$?
+    -o "$base.node" --min-angle 30 --time-limit "$time_limit" "${extra[@]}" 2>"$base.err" \
+    || status=$?
   read -r user sys rss <"$base.time" || true
   if [[ $status == 0 ]]; then
     tris=$(head -1 "$base.ele" | awk '{print $1}')
@@ -104,14 +108,16 @@ while read -r s _; do
 done <"$out/polygons.txt"
 echo >&2
 
-python3 - "$results" "$out/polygons.txt" "$seed" "$count" <<'EOF'
+python3 - "$results" "$out/polygons.txt" "$seed" "$count" "${extra[*]}" <<'EOF'
 import statistics, sys
 results, polygons, seed, count = sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4])
+options = sys.argv[5]
 angles = [line.split() for line in open(polygons)]
 below30 = [int(a[3]) for a in angles]
 below5 = [int(a[5]) for a in angles]
 print("small-angle benchmark, seed %s: %d star polygons (seeds %s to %d)" %
       (seed, count, seed, int(seed) + count - 1))
+print("planemesh mesh --min-angle 30 %s; triangle -pq30; checker --min-angle 30" % options)
 print("outer vertices %d to %d; angles below 30 degrees per polygon %d to %d (median %d), "
       "below 5 degrees %d to %d" % (min(int(a[1]) for a in angles), max(int(a[1]) for a in angles),
       min(below30), max(below30), statistics.median(below30), min(below5), max(below5)))
@@ -155,9 +161,15 @@ if "planemesh" in rows and "triangle" in rows:
         len(tr_only), " ".join(tr_only[:40])))
     if common:
         ratios = [int(pm[s][5]) / int(tr[s][5]) for s in common]
-        times = [float(pm[s][3]) / max(float(tr[s][3]), 1e-3) for s in common]
-        print("triangles planemesh / Triangle: median %.2f (%.2f to %.2f); "
-              "seconds planemesh / Triangle: median %.1f" % (
-              statistics.median(ratios), min(ratios), max(ratios), statistics.median(times)))
+        print("triangles planemesh / Triangle: median %.2f (%.2f to %.2f)" % (
+              statistics.median(ratios), min(ratios), max(ratios)))
+        # GNU time counts in hundredths of a second: compare sums, and per triangle.
+        pm_s = sum(float(pm[s][3]) for s in common)
+        tr_s = sum(float(tr[s][3]) for s in common)
+        pm_t = sum(int(pm[s][5]) for s in common)
+        tr_t = sum(int(tr[s][5]) for s in common)
+        print("user + system seconds in all: planemesh %.2f, Triangle %.2f; microseconds per "
+              "triangle: planemesh %.2f, Triangle %s" % (
+              pm_s, tr_s, 1e6 * pm_s / pm_t, "%.2f" % (1e6 * tr_s / tr_t) if tr_s > 0 else "-"))
 EOF
 echo "per-polygon results: $results" >&2

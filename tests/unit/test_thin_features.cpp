@@ -273,7 +273,8 @@ struct Bytes {
   template <class T>
   void put_vector(const std::vector<T>& values) {
     put(values.size());
-    data.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
+    if (!values.empty())
+      data.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
   }
   void put_string(const std::string& s) {
     put(s.size());
@@ -290,7 +291,7 @@ struct Bytes {
   std::vector<T> get_vector() {
     const auto n = get<std::size_t>();
     std::vector<T> values(n);
-    std::memcpy(values.data(), data.data() + at, n * sizeof(T));
+    if (n > 0) std::memcpy(values.data(), data.data() + at, n * sizeof(T));
     at += n * sizeof(T);
     return values;
   }
