@@ -359,10 +359,21 @@ MeshResult generate(const Domain& input, const MeshOptions& options) {
   }
   result.faces = *report.subdivision;
   if (result.faces.subdomains().empty()) {
+    // Name the edges, as every domain message does: a sliver whose vertices rounded onto each
+    // other leaves a repaired domain of open linework, and the warnings say what was merged.
+    std::string edges = domain.edges.size() == 1 ? "edge 0" : "edges ";
+    constexpr std::size_t kListed = 20;
+    for (std::size_t e = 0; e < domain.edges.size() && e < kListed && domain.edges.size() > 1; ++e) {
+      if (e > 0) edges += e + 1 == domain.edges.size() ? " and " : ", ";
+      edges += std::to_string(e);
+    }
+    if (domain.edges.size() > kListed)
+      edges += " and " + std::to_string(domain.edges.size() - kListed) + " more";
+    if (domain.edges.empty()) edges = "no edge";
     throw Error(ErrorCode::kInvalidDomain,
-                "nothing to mesh: no face of the domain is filled (" +
-                    std::to_string(domain.edges.size()) +
-                    " edges bound no region); to mesh the convex hull of open linework, set "
+                "nothing to mesh: no face of the domain is filled (" + edges +
+                    (repaired.diagnostics.empty() ? "" : " after repair") +
+                    " bound no region); to mesh the convex hull of open linework, set "
                     "MeshOptions::convex_hull (the CLI's --convex-hull, Triangle's -c)");
   }
   // Triangle ignores hole and region points outside every region, and real files rely on it.
