@@ -5,11 +5,15 @@
 // LLVMFuzzerTestOneInput.
 //
 // Each input runs in a child process: a trap, an abort or a sanitizer report ends only that
-// child, so the run names every failing file instead of stopping at the first one.
+// child, so the run names every failing file instead of stopping at the first one. An input that
+// runs over kSecondsPerInput (every one should take milliseconds) is a hang: its child is ended
+// and the file named. The run prints its slowest input.
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
+#include <csignal>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -28,6 +32,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 namespace {
 
 namespace fs = std::filesystem;
+
+// Far above any input's time, in the sanitizer build on a busy machine too, and below the
+// CTest timeout of a whole replay (tests/CMakeLists.txt).
+constexpr unsigned kSecondsPerInput = 30;
 
 std::vector<fs::path> input_files(const fs::path& dir) {
   std::vector<fs::path> files;
@@ -61,22 +69,31 @@ int run_input(const fs::path& file) {
   return 0;
 }
 
-bool replay(const fs::path& file) {
+bool replay(const fs::path& file, double& seconds) {
   std::fflush(nullptr);
+  const auto start = std::chrono::steady_clock::now();
   const pid_t child = fork();
   if (child < 0) {
     std::perror("fork");
     return false;
   }
-  // exit() rather than _exit(): LeakSanitizer checks for leaks at exit.
-  if (child == 0) std::exit(run_input(file));
+  // exit() rather than _exit(): LeakSanitizer checks for leaks at exit. SIGALRM, left to its
+  // default action, ends the child when the input runs too long.
+  if (child == 0) {
+    alarm(kSecondsPerInput);
+    std::exit(run_input(file));
+  }
   int status = 0;
   if (waitpid(child, &status, 0) != child) {
     std::perror("waitpid");
     return false;
   }
+  seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return true;
-  if (WIFSIGNALED(status)) {
+  if (WIFSIGNALED(status) && WTERMSIG(status) == SIGALRM) {
+    std::fprintf(stderr, "FAILED %s: still running after %u s, a hang\n", file.c_str(),
+                 kSecondsPerInput);
+  } else if (WIFSIGNALED(status)) {
     std::fprintf(stderr, "FAILED %s: killed by signal %d (%s)\n", file.c_str(), WTERMSIG(status),
                  strsignal(WTERMSIG(status)));
   } else {
@@ -108,9 +125,20 @@ int main(int argc, char** argv) {
     files.insert(files.end(), found.begin(), found.end());
   }
   std::size_t failed = 0;
+  double slowest_seconds = 0.0;
+  const fs::path* slowest = nullptr;
   for (const fs::path& file : files) {
-    if (!replay(file)) ++failed;
+    double seconds = 0.0;
+    if (!replay(file, seconds)) ++failed;
+    if (slowest == nullptr || seconds > slowest_seconds) {
+      slowest_seconds = seconds;
+      slowest = &file;
+    }
   }
-  std::printf("%zu passed, %zu failed\n", files.size() - failed, failed);
+  std::printf("%zu passed, %zu failed", files.size() - failed, failed);
+  if (slowest != nullptr) {
+    std::printf("; slowest %s, %.3f s", slowest->filename().c_str(), slowest_seconds);
+  }
+  std::printf("\n");
   return failed == 0 ? 0 : 1;
 }

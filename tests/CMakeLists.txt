@@ -69,7 +69,20 @@ if(NOT planemesh_compiler_has_fuzzed_data_provider)
   endif()
 endif()
 set(planemesh_fuzz_dir ${PROJECT_SOURCE_DIR}/fuzz)
-foreach(target IN ITEMS node poly ele_edge domain_json geo msh pipeline)
+set(planemesh_fuzz_replayed node poly ele_edge domain_json geo msh pipeline)
+# Each replay reads its folders when it runs, so a new regression input needs no new CMake run;
+# a folder of seeds or findings for a target without a replay would go untested.
+file(GLOB planemesh_fuzz_input_dirs LIST_DIRECTORIES true RELATIVE ${planemesh_fuzz_dir}
+     ${planemesh_fuzz_dir}/corpus/* ${planemesh_fuzz_dir}/regressions/*)
+foreach(dir IN LISTS planemesh_fuzz_input_dirs)
+  get_filename_component(input_target ${dir} NAME)
+  if(IS_DIRECTORY ${planemesh_fuzz_dir}/${dir}
+     AND NOT input_target IN_LIST planemesh_fuzz_replayed)
+    message(FATAL_ERROR "fuzz/${dir} holds inputs of a target no fuzz_replay_ test replays: "
+                        "add ${input_target} to planemesh_fuzz_replayed in tests/CMakeLists.txt")
+  endif()
+endforeach()
+foreach(target IN LISTS planemesh_fuzz_replayed)
   set(name fuzz_replay_${target})
   if(target STREQUAL "pipeline" AND NOT planemesh_compiler_has_fuzzed_data_provider
      AND NOT planemesh_fuzzed_data_provider_dir)
@@ -85,6 +98,8 @@ foreach(target IN ITEMS node poly ele_edge domain_json geo msh pipeline)
     target_include_directories(${name} SYSTEM PRIVATE ${planemesh_fuzzed_data_provider_dir})
   endif()
   add_test(NAME ${name} COMMAND ${name} ${planemesh_fuzz_dir} ${target})
+  # A crash or a hang fails the test: the replay ends an input after 30 s (replay_main.cpp) and
+  # names it; past 120 s CTest ends the whole replay, which takes seconds in the sanitizer build.
   set_tests_properties(${name} PROPERTIES TIMEOUT 120)
 endforeach()
 
