@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds planemesh with its tests and runs the whole suite twice: in a gcc Release build, and in
 # a clang build with AddressSanitizer and UndefinedBehaviorSanitizer that also builds the
-# libFuzzer targets; each of these then runs for a few seconds on its seed corpus.
+# libFuzzer targets; each of these then runs a fixed number of inputs from its seed corpus.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
@@ -28,6 +28,8 @@ run_suite build "" -DCMAKE_BUILD_TYPE=Release -DPLANEMESH_BUILD_TESTS=ON -DPLANE
 run_suite build-sanitize "-E ((gmsh_wing_flap|nlr7301_flap|naca0012_blunt_te|gmsh_naca12_spline|gmsh_machine)_angle30|_criterion_|BoundaryOfAMillionVertices|AMillionBoundaryNodes|RenumberCorpus)" \
   -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPLANEMESH_BUILD_TESTS=ON \
   -DPLANEMESH_SANITIZE=ON -DPLANEMESH_BUILD_FUZZ=ON -DPLANEMESH_WERROR=ON
-# A short run of every fuzz target on a scratch copy of its seeds and regression inputs; a finding
-# fails the suite, its input kept under build-sanitize/artifacts/.
-bash scripts/fuzz.sh --build-dir build-sanitize 10
+# A short run of every fuzz target on a scratch copy of its seeds and regression inputs: a fixed
+# number of inputs from a fixed seed (about 10 s of one core per target), the same inputs on every
+# machine, so that the verdict does not depend on the machine's speed. A finding fails the suite,
+# its input kept under build-sanitize/artifacts/. Long campaigns: scripts/fuzz.sh SECONDS.
+bash scripts/fuzz.sh --build-dir build-sanitize --runs
