@@ -78,6 +78,11 @@ fi
 targets=(node:4096:100000 poly:4096:110000 ele_edge:2048:170000 domain_json:4096:90000
   geo:4096:85000 msh:4096:170000 pipeline:512:4000)
 
+if [ ! -d "$build/fuzz" ]; then
+  echo "fuzz.sh: no fuzz targets in $build/fuzz (a build with -DPLANEMESH_BUILD_FUZZ=ON)" >&2
+  exit 2
+fi
+build_dir=$(cd "$build" && pwd)
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
 artifacts=$build/artifacts
@@ -100,6 +105,7 @@ export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 # - the seeds are named in a sorted list (-seed_inputs) and the corpus folder starts empty: files
 #   read from a folder come in the file system's order, which libFuzzer keeps among inputs of the
 #   same size, and which differs between file systems (ext4 hashes names with a per-disk seed);
+# - the arguments have the same length everywhere (see run_target);
 # - one process per target, no -jobs, -workers or -fork, which share findings as they come;
 # - -len_control, the growth of the mutated length, counts inputs, not seconds: the default stays.
 # The only time left is the per-input timeout, a safety net against a hang: generous, so that a
@@ -116,7 +122,7 @@ fi
 run_target() {
   local name=$1 max_len=$2 count=$3
   local dir=$scratch/$name
-  mkdir -p "$dir/seeds/corpus" "$dir/seeds/regressions" "$dir/grown" "$artifacts/$name"
+  mkdir -p "$dir/seeds/corpus" "$dir/seeds/regressions" "$dir/grown" "$dir/artifacts"
   cp fuzz/corpus/"$name"/* "$dir/seeds/corpus/"
   # Regression inputs are seeds too, so that a fixed bug stays fixed.
   if [ -d fuzz/regressions/"$name" ]; then
@@ -129,16 +135,27 @@ run_target() {
     echo 0 >"$dir.seconds"
     return
   fi
-  find "$dir/seeds" -type f | LC_ALL=C sort | paste -sd, - >"$dir.seeds"
+  (cd "$dir" && find seeds -type f | LC_ALL=C sort | paste -sd, - >seeds.txt)
   local mode_flags=(-max_total_time="$seconds")
-  if [ "$mode" = count ]; then mode_flags=(-runs="$count" -reload=0); fi
+  if [ "$mode" = count ]; then
+    # -report_slow_units above the timeout: no slow-unit file written partway, whose name would
+    # go through the instrumented string code at a time that depends on the machine.
+    mode_flags=(-runs="$count" -reload=0 -report_slow_units=$((timeout + 1)))
+  fi
   if [ -n "$seed" ]; then mode_flags+=(-seed="$seed"); fi
   local rc=0 began=$SECONDS
-  "$build/fuzz/fuzz_$name" "${mode_flags[@]}" -timeout="$timeout" -max_len="$max_len" \
-    -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$artifacts/$name/" \
-    -seed_inputs=@"$dir.seeds" "$dir/grown" >"$dir.log" 2>&1 || rc=$?
+  # libFuzzer keeps the operands of the integer comparisons made in instrumented code to write
+  # into inputs, and some of its own string handling runs the library's instrumented copies of
+  # the std::string code, comparing the lengths of its arguments and paths. So it runs in the
+  # scratch folder, named fuzz_<target>, with relative paths: arguments of the same length on
+  # every machine, wherever the checkout, the build or the temporary folder is.
+  (cd "$dir" && exec -a "fuzz_$name" "$build_dir/fuzz/fuzz_$name" "${mode_flags[@]}" \
+    -timeout="$timeout" -max_len="$max_len" -rss_limit_mb=2048 -print_final_stats=1 \
+    -artifact_prefix=artifacts/ -seed_inputs=@seeds.txt grown) >"$dir.log" 2>&1 || rc=$?
   echo "$rc" >"$dir.rc"
   echo "$((SECONDS - began))" >"$dir.seconds"
+  mkdir -p "$artifacts/$name"
+  find "$dir/artifacts" -type f -exec cp {} "$artifacts/$name/" \;
 }
 
 start=$SECONDS
@@ -173,6 +190,9 @@ for entry in "${targets[@]}"; do
   if [ "$result" != ok ]; then
     status=1
     grep -E 'ERROR|SUMMARY|Test unit written|#[0-9]+ 0x|fuzz.sh:' "$log" | head -n 40 >&2
+    for kept in "$scratch/$name/artifacts"/*; do
+      [ -e "$kept" ] && echo "kept: $artifacts/$name/$(basename "$kept")" >&2
+    done
   fi
 done
 echo "fuzz: $((SECONDS - start)) s"
