@@ -19,7 +19,8 @@ namespace {
 double relative_deviation(const Piece& piece) {
   const Point a = piece.first;
   double largest = 0.0;
-  for (const Point p : piece.points) largest = std::fmax(largest, std::fmax(std::fabs(p.x - a.x), std::fabs(p.y - a.y)));
+  for (const Point p : piece.points)
+    largest = std::fmax(largest, std::fmax(std::fabs(p.x - a.x), std::fabs(p.y - a.y)));
   if (!(largest > 0.0)) return 0.0;
   const int exponent = std::ilogb(largest);
   const auto scaled = [&](double d) { return std::scalbn(d, -exponent); };
@@ -68,8 +69,9 @@ EdgeGeometry make_edge_geometry(const Curve& curve, EdgeId edge) {
   // to the parameter's resolution could take 2^52 pieces.
   const auto flat = [](const Piece& piece) {
     const double middle = 0.5 * (piece.s0 + piece.s1);
-    const double magnitude = std::fmax(std::fmax(std::fabs(piece.box.min.x), std::fabs(piece.box.max.x)),
-                                       std::fmax(std::fabs(piece.box.min.y), std::fabs(piece.box.max.y)));
+    const double magnitude =
+        std::fmax(std::fmax(std::fabs(piece.box.min.x), std::fabs(piece.box.max.x)),
+                  std::fmax(std::fabs(piece.box.min.y), std::fabs(piece.box.max.y)));
     return relative_deviation(piece) <= 0.125 || piece.size <= 0x1p-40 * magnitude ||
            !(piece.s0 < middle && middle < piece.s1);
   };

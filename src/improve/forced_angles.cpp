@@ -76,7 +76,8 @@ ForcedAngles find_forced_angles(const Triangulation& mesh,
   Ring ring;
   forced.apex.assign(n, 0);
   for (const auto& entry : forced.edges_of_vertex) {
-    const VertexId v = entry.first;  // a named variable: lambdas cannot capture a binding in clang 14
+    const VertexId v =
+        entry.first;  // a named variable: lambdas cannot capture a binding in clang 14
     if (entry.second.size() < 2 || mesh.vertex_triangle(v) == kInvalid) continue;
     collect_ring(mesh, v, ring);
     const std::size_t count = ring.triangles.size();

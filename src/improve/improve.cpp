@@ -120,10 +120,12 @@ bool flip_keeps_bounds(const Context& context, HalfEdge h) {
   const double replaced_area = std::max(area_of(b, c, a), area_of(c, b, d));
   const double created_area = std::max(area_of(a, b, d), area_of(d, c, a));
   const std::array<std::array<VertexId, 3>, 2> corners{
-      {{mesh.apex(h), mesh.origin(h), mesh.apex(g)}, {mesh.apex(g), mesh.destination(h), mesh.apex(h)}}};
+      {{mesh.apex(h), mesh.origin(h), mesh.apex(g)},
+       {mesh.apex(g), mesh.destination(h), mesh.apex(h)}}};
   return keeps_angle_guarantee(
              context, replaced_angle, std::min(created[0], created[1]), 2,
-             [&](std::size_t i) { return corners[i]; }, [&](std::size_t i) { return created[i]; }) &&
+             [&](std::size_t i) { return corners[i]; },
+             [&](std::size_t i) { return created[i]; }) &&
          keeps_area_bound(bound, replaced_area, created_area);
 }
 
@@ -421,7 +423,8 @@ ImproveStats improve_mesh(BoundaryTriangulation& boundary, const Domain& domain,
   try {
     mark_boundary_and_count_degrees(context);
     index_segments(context);
-    context.forced = improve::find_forced_angles(context.mesh, context.segments, context.angle_guarantee);
+    context.forced =
+        improve::find_forced_angles(context.mesh, context.segments, context.angle_guarantee);
 
     stats.initial = measure(context);
     const int limit = options.until_stable ? options.max_passes_until_stable : options.passes;

@@ -86,9 +86,9 @@ struct StarIndex {
 // a swap or a clean-up makes must meet the guarantee, so that improvement cannot trade a forced
 // triangle for an unforced one of the same angle.
 struct ForcedAngles {
-  std::unordered_set<std::uint64_t> pairs;   // edge pairs of the angles (both orders in one key)
-  std::vector<std::uint8_t> apex;            // per vertex: the apex of such an angle
-  std::vector<EdgeId> edge_of_node;          // per boundary node that is no domain vertex
+  std::unordered_set<std::uint64_t> pairs;  // edge pairs of the angles (both orders in one key)
+  std::vector<std::uint8_t> apex;           // per vertex: the apex of such an angle
+  std::vector<EdgeId> edge_of_node;         // per boundary node that is no domain vertex
   std::unordered_map<VertexId, std::vector<EdgeId>> edges_of_vertex;  // per domain vertex
 
   [[nodiscard]] bool empty() const { return pairs.empty(); }

@@ -162,11 +162,10 @@ class Smoother {
     const Point p = mesh_.point(v);
     if (candidate == p) return false;
     bool below_cut = false;
-    const bool accepted =
-        method_ == SmoothingMethod::kSmart
-            ? accepts_smart(p, evaluate(mesh_, pairs_, p), candidate,
-                            evaluate(mesh_, pairs_, candidate))
-            : accepts_laplacian(p, candidate, 0.0, below_cut);
+    const bool accepted = method_ == SmoothingMethod::kSmart
+                              ? accepts_smart(p, evaluate(mesh_, pairs_, p), candidate,
+                                              evaluate(mesh_, pairs_, candidate))
+                              : accepts_laplacian(p, candidate, 0.0, below_cut);
     if (!accepted) return false;
     mesh_.set_point(v, candidate);
     before.s_b = s;

@@ -142,7 +142,8 @@ void report_refinement(const RefineStats& stats, const RefineOptions& options,
     diagnostics.push_back({Diagnostic::Level::kWarning, text});
   };
   if (stats.node_limit_reached) {
-    warn("refinement stopped at the limit of " + std::to_string(options.max_inner_nodes.value_or(RefineOptions::kDefaultMaxInnerNodes)) +
+    warn("refinement stopped at the limit of " +
+         std::to_string(options.max_inner_nodes.value_or(RefineOptions::kDefaultMaxInnerNodes)) +
          " inner nodes; " + std::to_string(stats.left_by_limit) +
          " triangles still fail the quality bound");
   }
@@ -363,7 +364,8 @@ MeshResult generate(const Domain& input, const MeshOptions& options) {
     // other leaves a repaired domain of open linework, and the warnings say what was merged.
     std::string edges = domain.edges.size() == 1 ? "edge 0" : "edges ";
     constexpr std::size_t kListed = 20;
-    for (std::size_t e = 0; e < domain.edges.size() && e < kListed && domain.edges.size() > 1; ++e) {
+    for (std::size_t e = 0; e < domain.edges.size() && e < kListed && domain.edges.size() > 1;
+         ++e) {
       if (e > 0) edges += e + 1 == domain.edges.size() ? " and " : ", ";
       edges += std::to_string(e);
     }

@@ -35,7 +35,8 @@ StageMonitor::StageMonitor(std::function<void(const StageProgress&)> on_progress
       limits_(limits),
       origin_(limits.time_origin.value_or(origin)) {
   if (limits_.check_memory)
-    memory_budget_ = limits_.max_memory_bytes > 0 ? limits_.max_memory_bytes : physical_memory_bytes();
+    memory_budget_ =
+        limits_.max_memory_bytes > 0 ? limits_.max_memory_bytes : physical_memory_bytes();
 }
 
 std::string StageMonitor::memory_budget_text() const {
@@ -113,9 +114,8 @@ void StageMonitor::check_estimate(const SizeEstimate& estimate, std::string_view
                                                " nodes: raise the limit or coarsen the sizes");
   }
   if (memory_budget_ > 0 && estimate.bytes > memory_budget_) {
-    throw Error(ErrorCode::kResourceLimit,
-                expected + ", more than the " + memory_budget_text() +
-                    ": coarsen the sizes or lower the angle bound");
+    throw Error(ErrorCode::kResourceLimit, expected + ", more than the " + memory_budget_text() +
+                                               ": coarsen the sizes or lower the angle bound");
   }
 }
 

@@ -220,6 +220,7 @@ class Refiner {
     // apices decides how far each goes, and must not depend on hashing.
     struct Ray {
       Point toward;  // the node at the other end of the edge's first segment
+      Point beyond;  // the edge's other vertex
       EdgeId edge;
       bool forward;  // the ray runs along its edge's direction, which has its left face on the left
     };
@@ -227,7 +228,10 @@ class Refiner {
     for (const ConstraintSegment& s : boundary_.segments) {
       for (const auto& [apex, other] : {std::pair{s.a, s.b}, {s.b, s.a}}) {
         if (!(mesh_.vertex_flags(apex) & kVertexFixed)) continue;
-        around[apex].push_back({mesh_.point(other), s.edge, apex == s.a});
+        const DomainEdge& edge = domain_.edges[s.edge];
+        const VertexId far = edge.first == apex ? edge.second : edge.first;
+        around[apex].push_back(
+            {mesh_.point(other), domain_.vertices[far].position, s.edge, apex == s.a});
       }
     }
     for (auto& [apex, rays] : around) {
@@ -242,6 +246,10 @@ class Refiner {
         if (ua != ub) return ua;
         const Sign turn = orient2d(p, a.toward, b.toward);
         if (turn != Sign::kZero) return turn == Sign::kPositive;
+        // First segments whose nodes rounded onto one line (two edges 1e-100 apart): the edges'
+        // far vertices, which are input points, still tell them apart.
+        const Sign far_turn = orient2d(p, a.beyond, b.beyond);
+        if (far_turn != Sign::kZero) return far_turn == Sign::kPositive;
         return a.edge < b.edge;
       });
       for (std::size_t i = 0; i < rays.size(); ++i) {
@@ -249,7 +257,8 @@ class Refiner {
         const Ray& to = rays[i + 1 == rays.size() ? 0 : i + 1];
         // The sector turns counter-clockwise from `from`, so it lies on that ray's left.
         const bool inside = faces_.filled(from.edge, from.forward ? Side::kLeft : Side::kRight);
-        if (from.edge != to.edge && inside && sector_angle(p, from.toward, to.toward) < small_input_angle_) {
+        if (from.edge != to.edge && inside &&
+            sector_angle(p, from.toward, to.toward) < small_input_angle_) {
           small_pairs_.insert(edge_key(from.edge, to.edge));
           apex_pairs_.insert(edge_key(from.edge, to.edge));
           extend_wedge(p, from.edge, to.edge, to.toward);
@@ -272,8 +281,8 @@ class Refiner {
   }
 
   // The wedge of a small angle at `apex` between edges `side` and `other` (whose first segment
-  // runs from the apex to `other_toward`) goes on past the far end of `side` while one straight edge
-  // continues it and stays inside the angle as seen from the apex: the sliver that a convex
+  // runs from the apex to `other_toward`) goes on past the far end of `side` while one straight
+  // edge continues it and stays inside the angle as seen from the apex: the sliver that a convex
   // hull edge makes with a nearly collinear chain of the domain is such a wedge.
   void extend_wedge(const Point& apex, EdgeId side, EdgeId other, const Point& other_toward) {
     build_incident_edges();
@@ -488,8 +497,7 @@ class Refiner {
           }
         }
       }
-      triangles += std::max(
-          {1.0, kTrianglesPerBound * area * parts / (kSamples * kSamples), gap});
+      triangles += std::max({1.0, kTrianglesPerBound * area * parts / (kSamples * kSamples), gap});
     }
     if (!estimated && !(narrowest_gap_ < kInfinity)) return 0;
     const double estimate = static_cast<double>(nodes()) + 0.5 * triangles;
@@ -555,8 +563,7 @@ class Refiner {
     if (e == f || small_pairs_.contains(edge_key(e, f))) return false;
     const DomainEdge& a = domain_.edges[e];
     const DomainEdge& b = domain_.edges[f];
-    return a.first != b.first && a.first != b.second && a.second != b.first &&
-           a.second != b.second;
+    return a.first != b.first && a.first != b.second && a.second != b.first && a.second != b.second;
   }
 
   // How the estimate came about, for the message that refuses it. The stage may run in a frame
@@ -742,7 +749,8 @@ class Refiner {
   // --max-nodes caps the mesh: a node past it is an error, not a truncated mesh (that is
   // max_inner_nodes, the paper's limit, which the caller asks for by name).
   void make_room_for_a_node() const {
-    if (nodes() >= max_nodes_) with_context([&] { monitor_->check_nodes(nodes() + 1, "refinement"); });
+    if (nodes() >= max_nodes_)
+      with_context([&] { monitor_->check_nodes(nodes() + 1, "refinement"); });
   }
 
   void checkpoint() const {

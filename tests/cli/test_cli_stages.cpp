@@ -186,8 +186,8 @@ TEST(CliStages, MaxNodesRefusesTheEstimateAndCapsRefinement) {
 
 TEST(CliStages, MaxMemoryRefusesTheEstimateAndStopsARunaway) {
   const auto dir = testing::scratch_dir("cli-stages-memory");
-  const auto refused = testing::run_command(
-      mesh_command(big_domain(), dir / "m.ele", "--size 0.0162 --max-area 1.14e-5 --max-memory 16"));
+  const auto refused = testing::run_command(mesh_command(
+      big_domain(), dir / "m.ele", "--size 0.0162 --max-area 1.14e-5 --max-memory 16"));
   EXPECT_EQ(refused.status, 5) << refused.err;
   EXPECT_NE(refused.err.find("error: refinement would make about "), std::string::npos)
       << refused.err;
@@ -202,8 +202,7 @@ TEST(CliStages, MaxMemoryRefusesTheEstimateAndStopsARunaway) {
     std::ofstream out(strip);
     out << "4 2 0 0\n1 0 0\n2 1 0\n3 1 1e-5\n4 0 1e-5\n4 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n0\n";
   }
-  const auto stopped =
-      testing::run_command(mesh_command(strip, dir / "m.ele", "--max-memory 24"));
+  const auto stopped = testing::run_command(mesh_command(strip, dir / "m.ele", "--max-memory 24"));
   EXPECT_EQ(stopped.status, 5) << stopped.err;
   EXPECT_NE(stopped.err.find("error: refinement stopped: "), std::string::npos) << stopped.err;
   EXPECT_NE(stopped.err.find("more than the 24 MiB memory limit"), std::string::npos)
@@ -212,8 +211,8 @@ TEST(CliStages, MaxMemoryRefusesTheEstimateAndStopsARunaway) {
       << stopped.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "m.ele"));
 
-  const auto usage = testing::run_command(
-      mesh_command(big_domain(), dir / "m.ele", "--max-memory 0"));
+  const auto usage =
+      testing::run_command(mesh_command(big_domain(), dir / "m.ele", "--max-memory 0"));
   EXPECT_EQ(usage.status, 2) << usage.err;
   EXPECT_NE(usage.err.find("--max-memory"), std::string::npos) << usage.err;
   std::filesystem::remove_all(dir);
