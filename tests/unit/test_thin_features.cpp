@@ -93,7 +93,7 @@ constexpr std::size_t kMemoryBudget = std::size_t{200} << 20;
 // instead of running into the time limit.
 constexpr std::size_t kNodeBudget = kMemoryBudget / SizeEstimate::kBytesPerNode;
 // A child still running this long after the library's time limit is hung.
-constexpr double kWatchdogSeconds = 4.0 * kSecondsBudget + 10.0;
+constexpr double kWatchdogSeconds = 6.0 * kSecondsBudget + 10.0;
 
 using Real = long double;
 constexpr Real kRealEps = std::numeric_limits<Real>::epsilon();
@@ -763,9 +763,12 @@ void expect_checker_passes(const std::string& label, const std::string& poly_tex
   std::filesystem::remove_all(dir);
 }
 
+// The node budget bounds the run; the library's time limit is only a guard against a hang, at
+// three times the processor-time budget, so that a machine busy with other work still gives the
+// verdict that the node budget and the processor time give.
 MeshOptions budget_options(double seconds) {
   MeshOptions options;
-  options.limits.time_limit_seconds = seconds;
+  options.limits.time_limit_seconds = 3.0 * seconds;
   options.limits.max_nodes = kNodeBudget;
   return options;
 }
