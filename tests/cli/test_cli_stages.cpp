@@ -184,22 +184,10 @@ TEST(CliStages, MaxNodesRefusesTheEstimateAndCapsRefinement) {
   std::filesystem::remove_all(dir);
 }
 
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kAddressSanitizer = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kAddressSanitizer = true;
-#else
-constexpr bool kAddressSanitizer = false;
-#endif
-#else
-constexpr bool kAddressSanitizer = false;
-#endif
-
 TEST(CliStages, MaxMemoryRefusesTheEstimateAndStopsARunaway) {
   // The limits below are a few times the tool's own resident set; AddressSanitizer's shadow
   // memory alone is larger, and the check of the resident set would stop every run first.
-  if (kAddressSanitizer)
+  if (testing::kAddressSanitizer)
     GTEST_SKIP() << "AddressSanitizer's shadow memory counts in the resident set";
   const auto dir = testing::scratch_dir("cli-stages-memory");
   const auto refused = testing::run_command(mesh_command(

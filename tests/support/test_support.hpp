@@ -19,6 +19,20 @@
 
 namespace planemesh::testing {
 
+// Whether this build runs under AddressSanitizer: its shadow memory counts in the resident set
+// and it runs several times slower, so tests of memory and time adapt to it.
+#if defined(__SANITIZE_ADDRESS__)
+inline constexpr bool kAddressSanitizer = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+inline constexpr bool kAddressSanitizer = true;
+#else
+inline constexpr bool kAddressSanitizer = false;
+#endif
+#else
+inline constexpr bool kAddressSanitizer = false;
+#endif
+
 std::vector<Point> random_points(std::size_t count, std::uint64_t seed, double low = 0.0,
                                  double high = 1.0);
 std::vector<Point> grid_points(int columns, int rows, double spacing = 1.0, Point origin = {});

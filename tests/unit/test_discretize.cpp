@@ -1114,17 +1114,7 @@ TEST(Discretize, RefusesHugeRequestsBeforeAllocating) {
 // -- Speed --------------------------------------------------------------------------------------
 
 // Timings are asserted in optimised builds without AddressSanitizer only.
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kSanitized = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kSanitized = true;
-#else
-constexpr bool kSanitized = false;
-#endif
-#else
-constexpr bool kSanitized = false;
-#endif
+constexpr bool kSanitized = testing::kAddressSanitizer;
 #ifdef __OPTIMIZE__
 constexpr bool kOptimized = true;
 #else

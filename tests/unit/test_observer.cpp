@@ -196,22 +196,10 @@ Domain strip() {
   return domain;
 }
 
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kAddressSanitizer = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kAddressSanitizer = true;
-#else
-constexpr bool kAddressSanitizer = false;
-#endif
-#else
-constexpr bool kAddressSanitizer = false;
-#endif
-
 TEST(Limits, MemoryBudgetStopsRefinementWhileItRuns) {
   // The budget is a few times this process's resident set; AddressSanitizer's shadow memory
   // could exceed it before refinement starts.
-  if (kAddressSanitizer)
+  if (testing::kAddressSanitizer)
     GTEST_SKIP() << "AddressSanitizer's shadow memory counts in the resident set";
   MeshOptions options;
   options.limits.max_memory_bytes = std::size_t{24} << 20;

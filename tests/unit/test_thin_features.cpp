@@ -71,17 +71,7 @@
 namespace planemesh {
 namespace {
 
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kSanitized = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kSanitized = true;
-#else
-constexpr bool kSanitized = false;
-#endif
-#else
-constexpr bool kSanitized = false;
-#endif
+constexpr bool kSanitized = testing::kAddressSanitizer;
 
 // The budget of every thin case. The sanitizer build runs about ten times slower and its
 // allocator keeps freed memory in quarantine, so there the time bound is ten times longer and
