@@ -340,7 +340,7 @@ class Refiner {
   }
 
   // The domain edges node v lies on: a boundary node's one, a domain vertex's incident ones
-  // (listed once a wedge exists).
+  // (listed once a wedge or the estimate needs them).
   [[nodiscard]] std::span<const EdgeId> edges_of_node(VertexId v) const {
     if (v < incident_edges_.size() && (mesh_.vertex_flags(v) & kVertexFixed))
       return incident_edges_[v];
@@ -462,6 +462,7 @@ class Refiner {
   // Each triangle counts the larger of the two; 0 when neither gives a figure.
   [[nodiscard]] std::size_t estimate_nodes() {
     if (!guaranteed_) return 0;
+    if (min_ratio_ > 0.0) build_incident_edges();  // the gaps need the edges at domain vertices
     constexpr double kTrianglesPerBound = 1.6;
     constexpr int kSamples = 8;
     double triangles = 0.0;
@@ -528,7 +529,7 @@ class Refiner {
       const auto it = segment_of_.find(edge_key(a, b));
       if (it == segment_of_.end()) continue;
       const EdgeId across = boundary_.segments[it->second].edge;
-      const std::span<const EdgeId> sides = domain_edges_of(mesh_.vertex(t, k));
+      const std::span<const EdgeId> sides = edges_of_node(mesh_.vertex(t, k));
       if (sides.empty()) continue;
       bool apart = true;
       for (const EdgeId side : sides) apart = apart && edges_apart(side, across);
@@ -546,16 +547,6 @@ class Refiner {
       }
     }
     return most;
-  }
-
-  // The domain edges node v lies on (a domain vertex: its incident ones).
-  [[nodiscard]] std::span<const EdgeId> domain_edges_of(VertexId v) {
-    if (v < domain_.vertices.size() && (mesh_.vertex_flags(v) & kVertexFixed)) {
-      build_incident_edges();
-      return incident_edges_[v];
-    }
-    if (v < edge_of_node_.size() && edge_of_node_[v] != kInvalid) return {&edge_of_node_[v], 1};
-    return {};
   }
 
   // Whether domain edges e and f share no vertex and form no small input angle.
